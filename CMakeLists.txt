@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.22)
+# C is required: PCL's config pulls in VTK, whose MPI target needs it.
+project(graspd VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(GRASPD_BUILD_TESTS "Build the unit and service tests" ON)
+option(GRASPD_BUILD_BENCH "Build the benchmarks" ON)
+option(GRASPD_WERROR "Treat warnings in graspd's own code as errors" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GraspdWarnings)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Everything includes from the repository root: "core/...", "server/...".
+set(GRASPD_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(proto)
+add_subdirectory(core)
+add_subdirectory(server)
+add_subdirectory(client)
+if(GRASPD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRASPD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

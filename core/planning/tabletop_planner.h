@@ -1,0 +1,97 @@
+#pragma once
+// Pipeline A (DESIGN.md §1 A): crop to the workspace, voxel-downsample, find
+// the support plane by RANSAC, cluster what stands on it into objects, fit a
+// collision box per object and apply the box grasp rule. One call is
+// self-contained; a TabletopPlanner is immutable after construction and safe to
+// share between threads.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cloud/point_cloud.h"
+#include "core/common/geometry.h"
+#include "core/common/result.h"
+#include "core/common/stop_token.h"
+#include "core/grasp/grasp.h"
+#include "core/grasp/gripper.h"
+
+namespace graspd {
+
+// Defaults suit a tabletop seen by an RGB-D or stereo camera 0.5–2 m away.
+struct TabletopPlannerConfig {
+  double voxel_size_m = 0.005;          // 0 disables downsampling
+  double plane_distance_m = 0.01;       // RANSAC inlier threshold
+  int plane_iterations = 200;           // RANSAC hypotheses
+  double plane_max_tilt_deg = 20.0;     // with a gravity axis: max normal tilt from it
+  double cluster_tolerance_m = 0.02;    // Euclidean clustering distance
+  int min_cluster_points = 40;          // after downsampling
+  int max_cluster_points = 200000;
+  double min_object_height_m = 0.015;   // top of an object above the plane
+  double max_object_height_m = 0.6;     // taller clusters are not tabletop objects
+  double object_clearance_m = 0.012;    // points closer to the plane belong to it
+  double box_margin_m = 0.0;            // added on every side of the collision box
+  std::uint64_t seed = 42;              // RANSAC; fixed for reproducible answers
+};
+
+struct TabletopRequest {
+  std::optional<AxisAlignedBox> workspace;        // in the cloud frame; none = all
+  Gripper gripper;
+  std::optional<Eigen::Vector3d> gravity_F;       // unit direction of gravity, if known
+  Eigen::Vector3d sensor_origin_F = Eigen::Vector3d::Zero();
+  std::optional<std::uint32_t> target_object_id;  // grasps only for this object
+  std::optional<ImageBox> target_image_box;       // organized clouds: objects in this box
+  std::size_t max_grasps = 16;
+  std::size_t max_objects = 64;
+};
+
+struct DetectedObject {
+  std::uint32_t id = 0;                  // 1-based, by decreasing point count
+  std::string label = "object";
+  float confidence = 1.0f;
+  std::optional<ImageBox> image_box;     // organized clouds only
+  OrientedBox collision_box;             // support-aligned PCA box in the cloud frame
+  Eigen::Vector3d centroid_F = Eigen::Vector3d::Zero();
+  std::size_t point_count = 0;           // downsampled points in the cluster
+  std::string segmentation = "euclidean_cluster";
+  std::string no_grasp_reason;           // non-empty when the rule gave no grasp
+};
+
+struct StageTiming {
+  std::string stage;
+  double ms = 0.0;
+};
+
+struct PlanResult {
+  std::vector<DetectedObject> objects;
+  std::vector<Grasp> grasps;             // ranked, best first
+  std::optional<Plane> support_plane;
+  std::size_t support_inliers = 0;
+  std::size_t input_points = 0;          // finite points in the workspace
+  std::size_t downsampled_points = 0;
+  std::vector<StageTiming> timings;      // crop, downsample, plane, cluster, boxes, grasps
+  double total_ms = 0.0;
+  std::string reason;                    // why there are no grasps, when there are none
+};
+
+class TabletopPlanner {
+ public:
+  explicit TabletopPlanner(TabletopPlannerConfig config = {});
+
+  // Errors: INVALID_ARGUMENT for an inconsistent cloud or an invalid gripper or
+  // workspace (naming the field); DEADLINE_EXCEEDED / CANCELLED when `stop`
+  // fires between stages. An empty scene or no plane is OK with a reason.
+  Result<PlanResult> Plan(const PointCloud& cloud, const TabletopRequest& request,
+                          const StopToken& stop = {}) const;
+
+  const TabletopPlannerConfig& config() const { return config_; }
+
+ private:
+  TabletopPlannerConfig config_;
+};
+
+// INVALID_ARGUMENT naming the member for a config no planner can run with.
+MaybeError ValidateTabletopConfig(const TabletopPlannerConfig& config);
+
+}  // namespace graspd

@@ -1,0 +1,33 @@
+# graspd_proto: the generated C++ for graspd.v1 plus gRPC's health service.
+# Only server/ and client/ link it; core/ never sees protobuf.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_program(GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
+
+set(GRASPD_PROTOS
+  graspd/v1/geometry.proto
+  graspd/v1/sensor.proto
+  graspd/v1/grasp.proto
+  graspd/v1/grasp_planning_service.proto)
+set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${GEN_DIR})
+
+set(GEN_SRCS)
+foreach(proto ${GRASPD_PROTOS})
+  string(REGEX REPLACE "\\.proto$" "" base ${proto})
+  set(out ${GEN_DIR}/${base}.pb.cc ${GEN_DIR}/${base}.pb.h
+          ${GEN_DIR}/${base}.grpc.pb.cc ${GEN_DIR}/${base}.grpc.pb.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND protobuf::protoc --proto_path=${CMAKE_CURRENT_SOURCE_DIR}
+            --cpp_out=${GEN_DIR} --grpc_out=${GEN_DIR}
+            --plugin=protoc-gen-grpc=${GRPC_CPP_PLUGIN}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${proto}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${proto}
+    COMMENT "protoc ${proto}")
+  list(APPEND GEN_SRCS ${GEN_DIR}/${base}.pb.cc ${GEN_DIR}/${base}.grpc.pb.cc)
+endforeach()
+
+add_library(graspd_proto STATIC ${GEN_SRCS})
+target_include_directories(graspd_proto SYSTEM PUBLIC ${GEN_DIR})
+target_link_libraries(graspd_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)

@@ -1,0 +1,6 @@
+add_subdirectory(common)
+add_subdirectory(io)
+add_subdirectory(segmentation)
+add_subdirectory(grasp)
+add_subdirectory(planning)
+add_subdirectory(scene)
