@@ -1,0 +1,28 @@
+#pragma once
+// Recovers the pinhole projection of an organized cloud from the cloud itself
+// (u = fx x / z + cx, v = fy y / z + cy, fitted by least squares on a sample of
+// its finite points), so image boxes and image-space grasps can be reported
+// for clouds that arrive without intrinsics. Thread-safe, pure.
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "core/cloud/point_cloud.h"
+
+namespace graspd {
+
+struct PinholeProjection {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  // Pixel of a point in the cloud frame; std::nullopt behind the camera.
+  std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& p) const {
+    if (!(p.z() > 1e-9)) return std::nullopt;
+    return Eigen::Vector2d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy);
+  }
+};
+
+// std::nullopt for unorganized clouds, too few finite points, or a fit whose
+// residual shows the cloud is not a pinhole image in its own frame.
+std::optional<PinholeProjection> EstimateProjection(const PointCloud& cloud);
+
+}  // namespace graspd
