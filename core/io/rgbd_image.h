@@ -1,0 +1,39 @@
+#pragma once
+// Depth (+ optional registered colour) images to an organized point cloud in
+// the camera frame C (x right, y down, z forward; metres).
+// Thread-safe (no shared state).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/cloud/point_cloud.h"
+#include "core/common/result.h"
+
+namespace graspd {
+
+struct PinholeIntrinsics {
+  std::uint32_t width_px = 0, height_px = 0;
+  double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
+};
+
+enum class ImageEncoding { kRgb8, kDepthU16, kDepthF32, kPng, kJpeg };
+
+struct ImageView {
+  std::uint32_t width_px = 0, height_px = 0;  // ignored (taken from the file) for PNG/JPEG
+  ImageEncoding encoding = ImageEncoding::kDepthU16;
+  std::string_view data;         // not owned
+  double depth_scale_m = 0.001;  // metres per unit for 16-bit depth
+};
+
+// Back-projects every pixel: p_CP = ((u - cx) z / fx, (v - cy) z / fy, z); a
+// zero, NaN or negative depth gives a NaN point. PNG depth must be 16-bit
+// single-channel. INVALID_ARGUMENT naming "<prefix>.depth.data" /
+// "<prefix>.intrinsics.fx_px" / "<prefix>.color.width_px" ... for a size that
+// does not match, a non-positive focal length, an undecodable image or a
+// colour image whose size differs from the depth image.
+Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
+                               const PinholeIntrinsics& intrinsics,
+                               const std::string& field_prefix = "rgbd");
+
+}  // namespace graspd
