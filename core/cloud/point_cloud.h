@@ -23,11 +23,11 @@ struct Rgb {
 };
 
 struct PointCloud {
-  std::vector<Eigen::Vector3f> points;  // p_FP in metres; NaN = no return
-  std::vector<Rgb> colors;              // empty, or one per point
-  std::vector<Eigen::Vector3f> normals; // empty, or one per point (unit)
-  std::uint32_t width = 0;              // organized: columns; unorganized: size()
-  std::uint32_t height = 1;             // organized: rows (> 1); unorganized: 1
+  std::vector<Eigen::Vector3f> points;   // p_FP in metres; NaN = no return
+  std::vector<Rgb> colors;               // empty, or one per point
+  std::vector<Eigen::Vector3f> normals;  // empty, or one per point (unit)
+  std::uint32_t width = 0;               // organized: columns; unorganized: size()
+  std::uint32_t height = 1;              // organized: rows (> 1); unorganized: 1
   std::string frame_id;
 
   std::size_t size() const { return points.size(); }

@@ -16,16 +16,16 @@ namespace graspd::internal {
 }
 }  // namespace graspd::internal
 
-#define GRASPD_CHECK(condition)                                              \
-  do {                                                                       \
-    if (!(condition)) {                                                      \
-      ::graspd::internal::CheckFailed(#condition, __FILE__, __LINE__, "");   \
-    }                                                                        \
+#define GRASPD_CHECK(condition)                                            \
+  do {                                                                     \
+    if (!(condition)) {                                                    \
+      ::graspd::internal::CheckFailed(#condition, __FILE__, __LINE__, ""); \
+    }                                                                      \
   } while (false)
 
-#define GRASPD_CHECK_MSG(condition, message)                                     \
-  do {                                                                           \
-    if (!(condition)) {                                                          \
+#define GRASPD_CHECK_MSG(condition, message)                                      \
+  do {                                                                            \
+    if (!(condition)) {                                                           \
       ::graspd::internal::CheckFailed(#condition, __FILE__, __LINE__, (message)); \
-    }                                                                            \
+    }                                                                             \
   } while (false)

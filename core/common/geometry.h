@@ -15,8 +15,8 @@ struct AxisAlignedBox {
   Eigen::Vector3d min_m = Eigen::Vector3d::Constant(-1e9);
   Eigen::Vector3d max_m = Eigen::Vector3d::Constant(1e9);
   bool Contains(const Eigen::Vector3f& p) const {
-    return p.x() >= min_m.x() && p.y() >= min_m.y() && p.z() >= min_m.z() &&
-           p.x() <= max_m.x() && p.y() <= max_m.y() && p.z() <= max_m.z();
+    return p.x() >= min_m.x() && p.y() >= min_m.y() && p.z() >= min_m.z() && p.x() <= max_m.x() &&
+           p.y() <= max_m.y() && p.z() <= max_m.z();
   }
 };
 
@@ -39,9 +39,7 @@ struct Plane {
 // Axis-aligned pixel rectangle [x, x + width) x [y, y + height).
 struct ImageBox {
   int x = 0, y = 0, width = 0, height = 0;
-  bool Contains(int u, int v) const {
-    return u >= x && v >= y && u < x + width && v < y + height;
-  }
+  bool Contains(int u, int v) const { return u >= x && v >= y && u < x + width && v < y + height; }
 };
 
 }  // namespace graspd

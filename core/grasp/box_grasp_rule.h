@@ -18,16 +18,16 @@
 namespace graspd {
 
 struct BoxGraspInput {
-  OrientedBox box;                   // z along the support normal (FitSupportAlignedBox)
-  Eigen::Vector3d centroid_F;        // grasp target
-  Eigen::Vector3d up_F;              // support normal, away from the table
-  Eigen::Vector3d sensor_origin_F;   // where the object is seen from
+  OrientedBox box;                  // z along the support normal (FitSupportAlignedBox)
+  Eigen::Vector3d centroid_F;       // grasp target
+  Eigen::Vector3d up_F;             // support normal, away from the table
+  Eigen::Vector3d sensor_origin_F;  // where the object is seen from
   std::uint32_t object_id = 0;
 };
 
 struct BoxGraspResult {
-  std::vector<Grasp> grasps;         // best first; empty when none fits
-  std::string no_grasp_reason;       // set when grasps is empty
+  std::vector<Grasp> grasps;    // best first; empty when none fits
+  std::string no_grasp_reason;  // set when grasps is empty
 };
 
 BoxGraspResult PlanBoxGrasps(const BoxGraspInput& input, const Gripper& gripper);

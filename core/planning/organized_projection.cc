@@ -34,7 +34,7 @@ LineFit FitLine(const std::vector<Eigen::Vector2d>& samples) {
 std::optional<PinholeProjection> EstimateProjection(const PointCloud& cloud) {
   if (!cloud.organized() || cloud.width < 2) return std::nullopt;
   std::vector<Eigen::Vector2d> su, sv;  // (x/z, u) and (y/z, v)
-  const std::uint32_t step = 7;  // a sparse regular sample is plenty for 4 numbers
+  const std::uint32_t step = 7;         // a sparse regular sample is plenty for 4 numbers
   for (std::uint32_t v = 0; v < cloud.height; v += step) {
     for (std::uint32_t u = 0; u < cloud.width; u += step) {
       const Eigen::Vector3f& p = cloud.points[v * cloud.width + u];

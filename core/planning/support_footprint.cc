@@ -1,6 +1,5 @@
 #include "core/planning/support_footprint.h"
 
-
 #include "core/segmentation/convex_hull_2d.h"
 #include "core/segmentation/voxel_key.h"
 

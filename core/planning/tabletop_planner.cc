@@ -36,8 +36,9 @@ bool AllFinite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 MaybeError ValidateRequest(const PointCloud& cloud, const TabletopRequest& req) {
   if (!cloud.IsConsistent()) {
-    return InvalidArgument("cloud", "width * height must equal the number of points, and "
-                                    "colours/normals must match it");
+    return InvalidArgument("cloud",
+                           "width * height must equal the number of points, and "
+                           "colours/normals must match it");
   }
   if (auto e = ValidateGripper(req.gripper, "gripper")) return e;
   if (req.workspace) {
@@ -101,7 +102,8 @@ MaybeError ValidateTabletopConfig(const TabletopPlannerConfig& c) {
   if (!(c.plane_max_tilt_deg > 0 && c.plane_max_tilt_deg <= 90)) {
     return InvalidArgument("plane_max_tilt_deg", "must be in (0, 90]");
   }
-  if (!positive(c.cluster_tolerance_m)) return InvalidArgument("cluster_tolerance_m", "must be > 0");
+  if (!positive(c.cluster_tolerance_m))
+    return InvalidArgument("cluster_tolerance_m", "must be > 0");
   if (c.min_cluster_points < 1) return InvalidArgument("min_cluster_points", "must be >= 1");
   if (c.max_cluster_points < c.min_cluster_points) {
     return InvalidArgument("max_cluster_points", "must be >= min_cluster_points");

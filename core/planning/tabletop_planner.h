@@ -21,24 +21,24 @@ namespace graspd {
 
 // Defaults suit a tabletop seen by an RGB-D or stereo camera 0.5–2 m away.
 struct TabletopPlannerConfig {
-  double voxel_size_m = 0.005;          // 0 disables downsampling
-  double plane_distance_m = 0.01;       // RANSAC inlier threshold
-  int plane_iterations = 200;           // RANSAC hypotheses
-  double plane_max_tilt_deg = 20.0;     // with a gravity axis: max normal tilt from it
-  double cluster_tolerance_m = 0.02;    // Euclidean clustering distance
-  int min_cluster_points = 40;          // after downsampling
+  double voxel_size_m = 0.005;        // 0 disables downsampling
+  double plane_distance_m = 0.01;     // RANSAC inlier threshold
+  int plane_iterations = 200;         // RANSAC hypotheses
+  double plane_max_tilt_deg = 20.0;   // with a gravity axis: max normal tilt from it
+  double cluster_tolerance_m = 0.02;  // Euclidean clustering distance
+  int min_cluster_points = 40;        // after downsampling
   int max_cluster_points = 200000;
-  double min_object_height_m = 0.015;   // top of an object above the plane
-  double max_object_height_m = 0.6;     // taller clusters are not tabletop objects
-  double object_clearance_m = 0.012;    // points closer to the plane belong to it
-  double box_margin_m = 0.0;            // added on every side of the collision box
-  std::uint64_t seed = 42;              // RANSAC; fixed for reproducible answers
+  double min_object_height_m = 0.015;  // top of an object above the plane
+  double max_object_height_m = 0.6;    // taller clusters are not tabletop objects
+  double object_clearance_m = 0.012;   // points closer to the plane belong to it
+  double box_margin_m = 0.0;           // added on every side of the collision box
+  std::uint64_t seed = 42;             // RANSAC; fixed for reproducible answers
 };
 
 struct TabletopRequest {
-  std::optional<AxisAlignedBox> workspace;        // in the cloud frame; none = all
+  std::optional<AxisAlignedBox> workspace;  // in the cloud frame; none = all
   Gripper gripper;
-  std::optional<Eigen::Vector3d> gravity_F;       // unit direction of gravity, if known
+  std::optional<Eigen::Vector3d> gravity_F;  // unit direction of gravity, if known
   Eigen::Vector3d sensor_origin_F = Eigen::Vector3d::Zero();
   std::optional<std::uint32_t> target_object_id;  // grasps only for this object
   std::optional<ImageBox> target_image_box;       // organized clouds: objects in this box
@@ -47,15 +47,15 @@ struct TabletopRequest {
 };
 
 struct DetectedObject {
-  std::uint32_t id = 0;                  // 1-based, by decreasing point count
+  std::uint32_t id = 0;  // 1-based, by decreasing point count
   std::string label = "object";
   float confidence = 1.0f;
-  std::optional<ImageBox> image_box;     // organized clouds only
-  OrientedBox collision_box;             // support-aligned PCA box in the cloud frame
+  std::optional<ImageBox> image_box;  // organized clouds only
+  OrientedBox collision_box;          // support-aligned PCA box in the cloud frame
   Eigen::Vector3d centroid_F = Eigen::Vector3d::Zero();
-  std::size_t point_count = 0;           // downsampled points in the cluster
+  std::size_t point_count = 0;  // downsampled points in the cluster
   std::string segmentation = "euclidean_cluster";
-  std::string no_grasp_reason;           // non-empty when the rule gave no grasp
+  std::string no_grasp_reason;  // non-empty when the rule gave no grasp
 };
 
 struct StageTiming {
@@ -65,14 +65,14 @@ struct StageTiming {
 
 struct PlanResult {
   std::vector<DetectedObject> objects;
-  std::vector<Grasp> grasps;             // ranked, best first
+  std::vector<Grasp> grasps;  // ranked, best first
   std::optional<Plane> support_plane;
   std::size_t support_inliers = 0;
-  std::size_t input_points = 0;          // finite points in the workspace
+  std::size_t input_points = 0;  // finite points in the workspace
   std::size_t downsampled_points = 0;
-  std::vector<StageTiming> timings;      // crop, downsample, plane, cluster, boxes, grasps
+  std::vector<StageTiming> timings;  // crop, downsample, plane, cluster, boxes, grasps
   double total_ms = 0.0;
-  std::string reason;                    // why there are no grasps, when there are none
+  std::string reason;  // why there are no grasps, when there are none
 };
 
 class TabletopPlanner {

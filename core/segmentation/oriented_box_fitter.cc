@@ -81,8 +81,8 @@ BoxFit FitSupportAlignedBox(const std::vector<Eigen::Vector3f>& points,
   R.col(2) = z;
   R.col(1) = z.cross(R.col(0));
   // The plane, in box coordinates relative to the centroid, sits at z = -distance.
-  const double min_z = extend_to_support ? -support.SignedDistance(centroid)
-                                         : std::numeric_limits<double>::max();
+  const double min_z =
+      extend_to_support ? -support.SignedDistance(centroid) : std::numeric_limits<double>::max();
   return BoxInAxes(points, indices, R, centroid, margin_m, min_z);
 }
 

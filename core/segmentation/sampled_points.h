@@ -11,8 +11,8 @@
 namespace graspd {
 
 struct SampledPoints {
-  std::vector<Eigen::Vector3f> points;       // p_FP, metres, all finite
-  std::vector<std::uint32_t> source_index;   // same size as points
+  std::vector<Eigen::Vector3f> points;      // p_FP, metres, all finite
+  std::vector<std::uint32_t> source_index;  // same size as points
 
   std::size_t size() const { return points.size(); }
   void reserve(std::size_t n) {

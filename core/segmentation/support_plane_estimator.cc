@@ -61,12 +61,12 @@ std::optional<SupportPlaneResult> EstimateSupportPlane(const SampledPoints& inpu
   if (subset_size == n) {
     for (std::uint32_t i = 0; i < n; ++i) subset.push_back(i);
   } else {
-    for (std::size_t k = 0; k < subset_size; ++k) subset.push_back(static_cast<std::uint32_t>(pick(rng)));
+    for (std::size_t k = 0; k < subset_size; ++k)
+      subset.push_back(static_cast<std::uint32_t>(pick(rng)));
   }
 
   const auto threshold = static_cast<float>(config.distance_threshold_m);
-  const double min_abs_cos =
-      config.gravity ? std::cos(config.max_tilt_deg * kPi / 180.0) : -1.0;
+  const double min_abs_cos = config.gravity ? std::cos(config.max_tilt_deg * kPi / 180.0) : -1.0;
   Eigen::Vector3f best_n = Eigen::Vector3f::Zero();
   float best_d = 0;
   std::size_t best_score = 0;
@@ -119,8 +119,8 @@ std::optional<SupportPlaneResult> EstimateSupportPlane(const SampledPoints& inpu
   if (inliers.size() < 3) return std::nullopt;
 
   // Orient: against gravity when known, else towards the sensor.
-  const bool flip = config.gravity ? plane.normal.dot(*config.gravity) > 0
-                                   : plane.SignedDistance(viewpoint) < 0;
+  const bool flip =
+      config.gravity ? plane.normal.dot(*config.gravity) > 0 : plane.SignedDistance(viewpoint) < 0;
   if (flip) {
     plane.normal = -plane.normal;
     plane.d = -plane.d;

@@ -15,13 +15,13 @@
 namespace graspd {
 
 struct SupportPlaneConfig {
-  double distance_threshold_m = 0.01;  // inlier band half-width
-  int max_iterations = 500;            // upper bound; stops early at `confidence`
-  double confidence = 0.999;           // of having drawn one all-inlier sample
-  int scoring_subset = 1024;           // points scored per hypothesis
-  int refine_iterations = 2;           // least-squares passes on the inliers
+  double distance_threshold_m = 0.01;      // inlier band half-width
+  int max_iterations = 500;                // upper bound; stops early at `confidence`
+  double confidence = 0.999;               // of having drawn one all-inlier sample
+  int scoring_subset = 1024;               // points scored per hypothesis
+  int refine_iterations = 2;               // least-squares passes on the inliers
   std::optional<Eigen::Vector3d> gravity;  // unit gravity direction in the cloud frame
-  double max_tilt_deg = 20.0;          // with gravity: allowed normal deviation
+  double max_tilt_deg = 20.0;              // with gravity: allowed normal deviation
   std::uint64_t seed = 42;
 };
 

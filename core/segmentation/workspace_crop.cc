@@ -4,8 +4,8 @@
 
 namespace graspd {
 
-SampledPoints CropToWorkspace(const PointCloud& cloud, const std::optional<AxisAlignedBox>& workspace,
-                              int stride) {
+SampledPoints CropToWorkspace(const PointCloud& cloud,
+                              const std::optional<AxisAlignedBox>& workspace, int stride) {
   GRASPD_CHECK(cloud.IsConsistent());
   GRASPD_CHECK(stride >= 1);
   SampledPoints out;

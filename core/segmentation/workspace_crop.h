@@ -13,7 +13,7 @@ namespace graspd {
 
 // Precondition: cloud.IsConsistent(). `stride` > 1 takes every stride-th
 // column and row of an organized cloud (every stride-th point otherwise).
-SampledPoints CropToWorkspace(const PointCloud& cloud, const std::optional<AxisAlignedBox>& workspace,
-                              int stride = 1);
+SampledPoints CropToWorkspace(const PointCloud& cloud,
+                              const std::optional<AxisAlignedBox>& workspace, int stride = 1);
 
 }  // namespace graspd

@@ -20,13 +20,13 @@ std::string ReadFileBytes(const std::filesystem::path& path);
 
 }  // namespace graspd::testing
 
-#define GRASPD_REQUIRE_DATA(path)                                                      \
-  do {                                                                                 \
-    if (!std::filesystem::exists(path)) {                                              \
-      if (::graspd::testing::InCi()) {                                                 \
-        FAIL() << "required data file missing (CI=true): " << (path).string();         \
-      } else {                                                                         \
-        GTEST_SKIP() << "data file missing, set GRASP_DATA_DIR: " << (path).string();  \
-      }                                                                                \
-    }                                                                                  \
+#define GRASPD_REQUIRE_DATA(path)                                                     \
+  do {                                                                                \
+    if (!std::filesystem::exists(path)) {                                             \
+      if (::graspd::testing::InCi()) {                                                \
+        FAIL() << "required data file missing (CI=true): " << (path).string();        \
+      } else {                                                                        \
+        GTEST_SKIP() << "data file missing, set GRASP_DATA_DIR: " << (path).string(); \
+      }                                                                               \
+    }                                                                                 \
   } while (false)

@@ -1,0 +1,1 @@
+graspd_test(box_grasp_rule_test SOURCES box_grasp_rule_test.cc DEPS graspd_core_grasp)

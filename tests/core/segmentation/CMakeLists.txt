@@ -1,0 +1,7 @@
+graspd_test(voxel_downsampler_test SOURCES voxel_downsampler_test.cc
+  DEPS graspd_core_segmentation graspd_test_clouds graspd_pcl_oracle)
+graspd_test(support_plane_estimator_test SOURCES support_plane_estimator_test.cc
+  DEPS graspd_core_segmentation graspd_test_clouds graspd_pcl_oracle)
+graspd_test(euclidean_clusterer_test SOURCES euclidean_clusterer_test.cc
+  DEPS graspd_core_segmentation graspd_test_clouds graspd_pcl_oracle)
+graspd_test(geometry_fit_test SOURCES geometry_fit_test.cc DEPS graspd_core_segmentation)
