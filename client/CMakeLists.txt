@@ -1,0 +1,24 @@
+# graspd_client: the C++ client library (channel, deadlines, x-request-id,
+# Health, PlanGrasps, UploadScene). graspd_graspctl: graspctl's testable parts
+# (argument parsing, request building, JSON, PNG/PLY rendering, load generation).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+graspd_library(graspd_client
+  SOURCES graspd_client.cc health_check.cc
+  PUBLIC_DEPS graspd_proto)
+
+graspd_library(graspd_graspctl
+  SOURCES graspctl/args.cc graspctl/plan_request.cc graspctl/response_json.cc
+          graspctl/render_png.cc graspctl/top_view.cc graspctl/render_ply.cc graspctl/bench.cc
+          graspctl/progress_bar.cc graspctl/commands.cc graspctl/plan_command.cc
+  PUBLIC_DEPS graspd_client graspd_core_io graspd_core_scene graspd_core_common
+              opencv_core Eigen3::Eigen
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
+               Threads::Threads)
+target_include_directories(graspd_graspctl SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+add_executable(graspctl graspctl/main.cc)
+target_link_libraries(graspctl PRIVATE graspd_graspctl)
+graspd_target_warnings(graspctl)

@@ -1,0 +1,84 @@
+#pragma once
+// graspctl's command line, parsed into plain structs so it can be tested
+// without a server. ParseGraspctlArgs never exits the process: help and usage
+// errors come back as an outcome with the text and the exit code (0 for help,
+// 2 for bad usage).
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace graspd::graspctl {
+
+enum class Command { kHealth, kPlan, kUpload, kMakeScene, kBench };
+
+// Where the scene of a plan or bench comes from: exactly one is set.
+struct SceneSource {
+  std::string cloud_path;  // PCD/PLY file
+  std::string scene_name;  // uploaded earlier
+  bool example = false;    // the built-in synthetic tabletop
+  std::uint64_t example_seed = 7;
+  bool packed = false;  // send --cloud as a PackedPointCloud instead of file bytes
+};
+
+struct PlanArgs {
+  SceneSource scene;
+  std::string planner = "box";               // box | auto
+  std::optional<std::array<double, 6>> roi;  // xmin,ymin,zmin,xmax,ymax,zmax (m)
+  // max_opening_m[,finger_depth_m,finger_width_m,finger_thickness_m,opening_margin_m,max_force_n]
+  std::vector<double> gripper;
+  std::optional<Eigen::Vector3d> gravity;
+  std::uint32_t max_grasps = 0;  // 0 = server default
+  int deadline_ms = 30'000;
+  bool json = false;
+  std::string png_path;
+  std::string ply_path;
+  std::string request_id;
+};
+
+struct UploadArgs {
+  std::string path;
+  std::string name;
+  int deadline_ms = 120'000;
+};
+
+struct MakeSceneArgs {
+  std::string out_path;
+  std::uint64_t seed = 7;
+};
+
+struct BenchArgs {
+  PlanArgs plan;  // scene, planner, gripper ... of each call
+  int clients = 1;
+  double duration_s = 5.0;
+  bool json = false;
+};
+
+struct GraspctlArgs {
+  std::string server = "127.0.0.1:50051";
+  Command command = Command::kHealth;
+  int health_deadline_ms = 5'000;
+  PlanArgs plan;
+  UploadArgs upload;
+  MakeSceneArgs make_scene;
+  BenchArgs bench;
+};
+
+struct ParseOutcome {
+  std::optional<GraspctlArgs> args;  // set when the command should run
+  int exit_code = 0;                 // when args is empty: 0 help, 2 usage error
+  std::string message;               // help text or "error: INVALID_ARGUMENT: ..."
+};
+
+ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv);
+
+// "a,b,c" → numbers; std::nullopt (with *why set) unless every item is a
+// finite number and the count is in [min_count, max_count].
+std::optional<std::vector<double>> ParseNumberList(const std::string& text, std::size_t min_count,
+                                                   std::size_t max_count, std::string* why);
+
+}  // namespace graspd::graspctl

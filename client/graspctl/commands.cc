@@ -1,0 +1,124 @@
+#include "client/graspctl/commands.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "client/graspctl/bench.h"
+#include "client/graspctl/plan_request.h"
+#include "client/graspctl/progress_bar.h"
+#include "client/graspd_client.h"
+#include "core/io/cloud_file.h"
+#include "core/scene/synthetic_tabletop_scene.h"
+
+namespace graspd::graspctl {
+namespace {
+
+int ReportRpcError(const grpc::Status& status, std::ostream& err) {
+  err << "error: " << client::FormatStatus(status) << "\n";
+  return kExitRpcError;
+}
+
+client::ClientOptions OptionsFor(const GraspctlArgs& args) {
+  client::ClientOptions options;
+  options.address = args.server;
+  return options;
+}
+
+}  // namespace
+
+int ReportLocalError(const Error& error, std::ostream& err) {
+  err << "error: " << ErrorCodeName(error.code) << ": " << error.ToString() << "\n";
+  return kExitUsage;
+}
+
+int RunGraspctl(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
+  switch (args.command) {
+    case Command::kHealth:
+      return RunHealth(args, out, err);
+    case Command::kPlan:
+      return RunPlan(args, out, err);
+    case Command::kUpload:
+      return RunUpload(args, out, err);
+    case Command::kMakeScene:
+      return RunMakeScene(args, out, err);
+    case Command::kBench:
+      return RunBenchCommand(args, out, err);
+  }
+  return kExitUsage;
+}
+
+int RunHealth(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
+  client::GraspdClient client(OptionsFor(args));
+  client::ServingStatus serving = client::ServingStatus::kUnknown;
+  client::CallOptions call;
+  call.deadline = std::chrono::milliseconds(args.health_deadline_ms);
+  const grpc::Status status = client.Health(&serving, call);
+  if (!status.ok()) return ReportRpcError(status, err);
+  out << client::ServingStatusName(serving) << "\n";
+  return serving == client::ServingStatus::kServing ? kExitOk : kExitRpcError;
+}
+
+int RunUpload(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
+  Result<CloudFileFormat> format = CloudFormatFromPath(args.upload.path);
+  if (!format.ok()) return ReportLocalError(format.error(), err);
+  Result<std::string> bytes = ReadFileToString(args.upload.path);
+  if (!bytes.ok()) return ReportLocalError(bytes.error(), err);
+  client::GraspdClient client(OptionsFor(args));
+  ProgressBar bar(err, isatty(STDERR_FILENO) == 1);
+  std::uint64_t sent = 0;
+  graspd::v1::UploadSceneResponse response;
+  client::CallOptions call;
+  call.deadline = std::chrono::milliseconds(args.upload.deadline_ms);
+  const grpc::Status status = client.UploadScene(
+      args.upload.name, *bytes,
+      *format == CloudFileFormat::kPcd ? graspd::v1::CLOUD_FILE_FORMAT_PCD
+                                       : graspd::v1::CLOUD_FILE_FORMAT_PLY,
+      [&](std::uint64_t done, std::uint64_t total) {
+        sent = done;
+        bar.Update(done, total);
+      },
+      &response, call);
+  bar.Finish(sent, bytes->size());
+  if (!status.ok()) return ReportRpcError(status, err);
+  out << response.scene_name() << "\n";
+  return kExitOk;
+}
+
+int RunMakeScene(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
+  TabletopSceneConfig config;
+  config.seed = args.make_scene.seed;
+  Result<SyntheticTabletopScene> scene = SyntheticTabletopScene::Create(config);
+  if (!scene.ok()) return ReportLocalError(scene.error(), err);
+  Result<CloudFileFormat> format = CloudFormatFromPath(args.make_scene.out_path);
+  if (!format.ok()) return ReportLocalError(format.error(), err);
+  const std::string bytes = *format == CloudFileFormat::kPcd
+                                ? WritePcd(scene->cloud(), PcdEncoding::kBinary)
+                                : WritePly(scene->cloud(), PlyEncoding::kBinaryLittleEndian);
+  std::ofstream file(args.make_scene.out_path, std::ios::binary);
+  file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!file)
+    return ReportLocalError(InvalidArgument(args.make_scene.out_path, "cannot write"), err);
+  out << "wrote " << args.make_scene.out_path << ": " << scene->cloud().width << "x"
+      << scene->cloud().height << ", " << scene->cloud().CountFinite() << " finite points, "
+      << scene->truth().objects.size() << " objects\n";
+  return kExitOk;
+}
+
+int RunBenchCommand(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
+  Result<LoadedPlan> loaded = LoadPlan(args.bench.plan, false);
+  if (!loaded.ok()) return ReportLocalError(loaded.error(), err);
+  BenchOptions options;
+  options.client = OptionsFor(args);
+  options.clients = args.bench.clients;
+  options.duration = std::chrono::milliseconds(static_cast<long>(args.bench.duration_s * 1000));
+  options.deadline = std::chrono::milliseconds(args.bench.plan.deadline_ms);
+  const BenchReport report = RunBench(options, loaded->request);
+  out << (args.bench.json ? BenchReportJson(report) + "\n" : BenchReportText(report));
+  const auto ok = report.status_counts.find("OK");
+  const bool all_ok = ok != report.status_counts.end() && ok->second == report.calls;
+  return all_ok ? kExitOk : kExitRpcError;
+}
+
+}  // namespace graspd::graspctl

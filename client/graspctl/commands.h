@@ -1,0 +1,28 @@
+#pragma once
+// graspctl's commands. Each writes its result to `out` and errors, as
+// "error: <GRPC_CODE_NAME>: <message>", to `err`, and returns the exit code:
+// 0 success, 1 an RPC failed (or the server is not SERVING), 2 bad local input.
+
+#include <ostream>
+
+#include "client/graspctl/args.h"
+#include "core/common/result.h"
+
+namespace graspd::graspctl {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRpcError = 1;
+inline constexpr int kExitUsage = 2;
+
+int RunGraspctl(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+
+int RunHealth(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+int RunPlan(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+int RunUpload(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+int RunMakeScene(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+int RunBenchCommand(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+
+// "error: INVALID_ARGUMENT: field: message" for a local error.
+int ReportLocalError(const Error& error, std::ostream& err);
+
+}  // namespace graspd::graspctl

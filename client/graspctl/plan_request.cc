@@ -1,0 +1,116 @@
+#include "client/graspctl/plan_request.h"
+
+#include "core/io/cloud_file.h"
+#include "core/scene/synthetic_tabletop_scene.h"
+
+namespace graspd::graspctl {
+namespace {
+
+namespace v1 = graspd::v1;
+
+v1::PointFieldType ToProto(PackedFieldType t) {
+  switch (t) {
+    case PackedFieldType::kInt8:
+      return v1::POINT_FIELD_TYPE_INT8;
+    case PackedFieldType::kUint8:
+      return v1::POINT_FIELD_TYPE_UINT8;
+    case PackedFieldType::kInt16:
+      return v1::POINT_FIELD_TYPE_INT16;
+    case PackedFieldType::kUint16:
+      return v1::POINT_FIELD_TYPE_UINT16;
+    case PackedFieldType::kInt32:
+      return v1::POINT_FIELD_TYPE_INT32;
+    case PackedFieldType::kUint32:
+      return v1::POINT_FIELD_TYPE_UINT32;
+    case PackedFieldType::kFloat32:
+      return v1::POINT_FIELD_TYPE_FLOAT32;
+    case PackedFieldType::kFloat64:
+      return v1::POINT_FIELD_TYPE_FLOAT64;
+  }
+  return v1::POINT_FIELD_TYPE_UNSPECIFIED;
+}
+
+void SetVector(v1::Vector3* out, double x, double y, double z) {
+  out->set_x(x);
+  out->set_y(y);
+  out->set_z(z);
+}
+
+}  // namespace
+
+void ToProto(const PackedCloud& packed, v1::PackedPointCloud& out) {
+  out.set_frame_id(packed.frame_id);
+  out.set_width(packed.width);
+  out.set_height(packed.height);
+  out.clear_fields();
+  for (const PackedField& f : packed.fields) {
+    v1::PointField* pf = out.add_fields();
+    pf->set_name(f.name);
+    pf->set_offset_bytes(f.offset_bytes);
+    pf->set_type(ToProto(f.type));
+    pf->set_count(f.count);
+  }
+  out.set_point_step_bytes(packed.point_step_bytes);
+  out.set_row_step_bytes(packed.row_step_bytes);
+  out.set_data(packed.data);
+}
+
+void ApplyPlanOptions(const PlanArgs& args, v1::PlanGraspsRequest& request) {
+  request.set_planner(args.planner == "auto" ? v1::PLANNER_AUTO : v1::PLANNER_BOX);
+  if (args.roi) {
+    const auto& r = *args.roi;
+    SetVector(request.mutable_workspace()->mutable_min_m(), r[0], r[1], r[2]);
+    SetVector(request.mutable_workspace()->mutable_max_m(), r[3], r[4], r[5]);
+  }
+  v1::Gripper* g = request.mutable_gripper();
+  // Order documented in args.h; absent members stay 0 = the server's default.
+  using Setter = void (v1::Gripper::*)(double);
+  const Setter setters[] = {
+      &v1::Gripper::set_max_opening_m,    &v1::Gripper::set_finger_depth_m,
+      &v1::Gripper::set_finger_width_m,   &v1::Gripper::set_finger_thickness_m,
+      &v1::Gripper::set_opening_margin_m, &v1::Gripper::set_max_force_n};
+  for (std::size_t i = 0; i < args.gripper.size() && i < std::size(setters); ++i) {
+    (g->*setters[i])(args.gripper[i]);
+  }
+  if (args.gravity) {
+    SetVector(request.mutable_gravity(), args.gravity->x(), args.gravity->y(), args.gravity->z());
+  }
+  if (args.max_grasps > 0) request.mutable_limits()->set_max_grasps(args.max_grasps);
+}
+
+Result<LoadedPlan> LoadPlan(const PlanArgs& args, bool decode_locally) {
+  LoadedPlan out;
+  const SceneSource& s = args.scene;
+  if (s.example) {
+    TabletopSceneConfig config;
+    config.seed = s.example_seed;
+    Result<SyntheticTabletopScene> scene = SyntheticTabletopScene::Create(config);
+    if (!scene.ok()) return scene.error();
+    out.cloud = scene->cloud();
+    ToProto(PackCloud(*out.cloud), *out.request.mutable_cloud());
+  } else if (!s.scene_name.empty()) {
+    out.request.set_scene_name(s.scene_name);
+  } else {
+    Result<CloudFileFormat> format = CloudFormatFromPath(s.cloud_path);
+    if (!format.ok()) return format.error();
+    Result<std::string> bytes = ReadFileToString(s.cloud_path);
+    if (!bytes.ok()) return bytes.error();
+    if (decode_locally || s.packed) {
+      Result<PointCloud> cloud = ReadCloudFile(*bytes, *format, s.cloud_path);
+      if (!cloud.ok()) return cloud.error();
+      out.cloud = std::move(cloud).value();
+    }
+    if (s.packed) {
+      ToProto(PackCloud(*out.cloud), *out.request.mutable_cloud());
+    } else {
+      v1::CloudFile* file = out.request.mutable_cloud_file();
+      file->set_format(*format == CloudFileFormat::kPcd ? v1::CLOUD_FILE_FORMAT_PCD
+                                                        : v1::CLOUD_FILE_FORMAT_PLY);
+      file->set_data(std::move(bytes).value());
+    }
+  }
+  ApplyPlanOptions(args, out.request);
+  return out;
+}
+
+}  // namespace graspd::graspctl

@@ -1,0 +1,80 @@
+#pragma once
+// C++ client for graspd (graspd.v1.GraspPlanningService + grpc.health.v1.Health).
+// Every call carries a deadline (CallOptions::deadline, else the client's
+// default) and, when given, an `x-request-id` metadata entry the server logs and
+// echoes. Calls return the gRPC status; on OK the out-parameter is filled.
+// Thread-safe: one GraspdClient may be shared by many threads (gRPC stubs are).
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <grpcpp/channel.h>
+#include <grpcpp/support/status.h>
+
+#include "graspd/v1/grasp_planning_service.grpc.pb.h"
+
+namespace graspd::client {
+
+struct ClientOptions {
+  std::string address = "127.0.0.1:50051";  // host:port
+  int max_message_bytes = 64 << 20;         // send and receive limit (matches the server)
+  std::chrono::milliseconds default_deadline{30'000};
+  // A fresh channel per client instead of gRPC's shared subchannel pool (for
+  // load generation: each client its own connection).
+  bool exclusive_connection = false;
+};
+
+struct CallOptions {
+  std::chrono::milliseconds deadline{0};  // <= 0: the client's default_deadline
+  std::string request_id;                 // sent as x-request-id when non-empty
+};
+
+enum class ServingStatus { kUnknown, kServing, kNotServing, kServiceUnknown };
+// "SERVING", "NOT_SERVING", "SERVICE_UNKNOWN", "UNKNOWN" (grpc.health.v1 names).
+const char* ServingStatusName(ServingStatus status);
+
+// Called after each chunk is written: bytes sent so far and the total.
+using UploadProgress = std::function<void(std::uint64_t sent_bytes, std::uint64_t total_bytes)>;
+
+// An insecure channel to options.address with the message-size limits set.
+std::shared_ptr<grpc::Channel> CreateClientChannel(const ClientOptions& options);
+
+class GraspdClient {
+ public:
+  static constexpr std::size_t kUploadChunkBytes = 1 << 20;  // the API's per-chunk limit
+
+  explicit GraspdClient(ClientOptions options);
+  GraspdClient(std::shared_ptr<grpc::Channel> channel, ClientOptions options);
+
+  // grpc.health.v1.Health/Check for `service` ("" = the whole server).
+  grpc::Status Health(ServingStatus* status, const CallOptions& call = {},
+                      const std::string& service = "");
+
+  grpc::Status PlanGrasps(const graspd::v1::PlanGraspsRequest& request,
+                          graspd::v1::PlanGraspsResponse* response, const CallOptions& call = {});
+
+  // Streams the header (name, format, total size, frame) then `bytes` in chunks
+  // of at most kUploadChunkBytes. An empty name lets the server pick one.
+  grpc::Status UploadScene(const std::string& scene_name, std::string_view bytes,
+                           graspd::v1::CloudFileFormat format, const UploadProgress& progress,
+                           graspd::v1::UploadSceneResponse* response, const CallOptions& call = {},
+                           const std::string& frame_id = "");
+
+  const std::shared_ptr<grpc::Channel>& channel() const { return channel_; }
+
+ private:
+  ClientOptions options_;
+  std::shared_ptr<grpc::Channel> channel_;
+  std::unique_ptr<graspd::v1::GraspPlanningService::Stub> stub_;
+};
+
+// "OK", "INVALID_ARGUMENT", ... (the canonical gRPC code names).
+const char* StatusCodeName(grpc::StatusCode code);
+// "<CODE_NAME>: <message>".
+std::string FormatStatus(const grpc::Status& status);
+
+}  // namespace graspd::client
