@@ -1,0 +1,21 @@
+find_package(nlohmann_json REQUIRED)
+
+graspd_test(client_graspctl_test
+  SOURCES graspctl_args_test.cc response_json_test.cc render_test.cc plan_request_test.cc
+  DEPS graspd_graspctl opencv_imgcodecs nlohmann_json::nlohmann_json)
+
+# Against a real in-process server: only once the server library exists.
+if(TARGET graspd_server_lib)
+  graspd_test(client_server_test
+    SOURCES client_server_test.cc
+    DEPS graspd_graspctl graspd_server_lib nlohmann_json::nlohmann_json)
+endif()
+
+# The demo's end-to-end check: real graspd and graspctl processes on loopback.
+if(TARGET graspd AND TARGET graspctl)
+  add_test(NAME e2e_demo_test
+           COMMAND bash ${GRASPD_ROOT}/scripts/e2e_demo_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(e2e_demo_test PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "GRASPD_BIN=$<TARGET_FILE:graspd>;GRASPCTL_BIN=$<TARGET_FILE:graspctl>")
+endif()
