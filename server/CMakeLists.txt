@@ -1,0 +1,47 @@
+# server/: the gRPC services. validate → convert → call core → convert.
+find_package(gRPC CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# ServerConfig, its YAML file and its command-line flags.
+graspd_library(graspd_server_config
+  SOURCES server_config.cc config_fields.cc config_yaml.cc config_cli.cc
+  PUBLIC_DEPS graspd_core_common graspd_core_grasp graspd_core_planning
+  PRIVATE_DEPS yaml-cpp CLI11::CLI11)
+
+# Structured (text / JSON lines) logging.
+graspd_library(graspd_server_logging
+  SOURCES structured_logger.cc
+  PUBLIC_DEPS graspd_server_config
+  PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
+
+# Bounded planning worker pool (admission control).
+graspd_library(graspd_server_pool
+  SOURCES planning_worker_pool.cc
+  PUBLIC_DEPS graspd_core_common Threads::Threads)
+
+# Uploaded scenes with limits and reservations.
+graspd_library(graspd_server_scene_store
+  SOURCES scene_store.cc
+  PUBLIC_DEPS graspd_core_common graspd_server_config)
+
+# proto ↔ core conversions, validation and the ErrorCode → gRPC status mapping.
+graspd_library(graspd_server_conversion
+  SOURCES status_mapping.cc plan_request_conversion.cc plan_response_conversion.cc
+          scene_decoding.cc
+  PUBLIC_DEPS graspd_proto graspd_core_io graspd_core_planning graspd_server_config
+              graspd_server_scene_store)
+
+# The service, its call reactors and the GraspdServer that hosts them.
+graspd_library(graspd_server_lib
+  SOURCES request_id.cc call_log.cc plan_grasps_reactor.cc upload_scene_reactor.cc
+          grasp_planning_service.cc graspd_server.cc
+  PUBLIC_DEPS graspd_server_conversion graspd_server_pool graspd_server_scene_store
+              graspd_server_logging graspd_server_config graspd_proto gRPC::grpc++
+              gRPC::grpc++_reflection)
+
+add_executable(graspd main.cc)
+target_link_libraries(graspd PRIVATE graspd_server_lib)
+graspd_target_warnings(graspd)

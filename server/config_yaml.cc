@@ -1,0 +1,109 @@
+// YAML → ServerConfig through the field table (config_fields.h).
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <type_traits>
+
+#include "server/config_fields.h"
+#include "server/config_loader.h"
+
+namespace graspd::server {
+namespace {
+
+template <typename T>
+const char* TypeName() {
+  if constexpr (std::is_same_v<T, bool>) return "true or false";
+  if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) return "a non-negative integer";
+  if constexpr (std::is_integral_v<T>) return "an integer";
+  if constexpr (std::is_floating_point_v<T>) return "a number";
+  return "a string";
+}
+
+MaybeError ReadScalar(const YAML::Node& node, const std::string& key, ConfigFieldRef ref) {
+  if (!node.IsScalar()) return InvalidArgument(key, "expected a scalar value");
+  const std::string text = node.Scalar();
+  return std::visit(
+      [&](auto* out) -> MaybeError {
+        using T = std::remove_pointer_t<decltype(out)>;
+        if constexpr (std::is_same_v<T, LogFormat>) {
+          if (text == "text") {
+            *out = LogFormat::kText;
+          } else if (text == "json") {
+            *out = LogFormat::kJson;
+          } else {
+            return InvalidArgument(key, "expected text or json, got '" + text + "'");
+          }
+          return std::nullopt;
+        } else {
+          if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
+            if (!text.empty() && text[0] == '-') {
+              return InvalidArgument(key, std::string("expected ") + TypeName<T>() + ", got '" +
+                                              text + "'");
+            }
+          }
+          try {
+            *out = node.as<T>();
+          } catch (const YAML::Exception&) {
+            return InvalidArgument(key, std::string("expected ") + TypeName<T>() + ", got '" +
+                                            text + "'");
+          }
+          return std::nullopt;
+        }
+      },
+      ref);
+}
+
+// Walks a mapping, resolving every leaf against the field table.
+MaybeError Apply(const YAML::Node& map, const std::string& prefix,
+                 const std::map<std::string, const ConfigField*>& fields, ServerConfig& config) {
+  for (const auto& entry : map) {
+    const std::string key = prefix + entry.first.as<std::string>();
+    if (auto it = fields.find(key); it != fields.end()) {
+      if (auto e = ReadScalar(entry.second, key, it->second->ref(config))) return e;
+      continue;
+    }
+    const std::string section = key + ".";
+    auto next = fields.lower_bound(section);
+    const bool is_section = next != fields.end() && next->first.starts_with(section);
+    if (!is_section) return InvalidArgument("config", "unknown key '" + key + "'");
+    if (!entry.second.IsMap()) return InvalidArgument(key, "expected a mapping");
+    if (auto e = Apply(entry.second, section, fields, config)) return e;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<ServerConfig> ParseServerConfigYaml(std::string_view yaml_text, const ServerConfig& base) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::Exception& e) {
+    return InvalidArgument("config", std::string("not valid YAML: ") + e.what());
+  }
+  ServerConfig config = base;
+  if (root.IsNull()) return config;  // an empty file keeps every default
+  if (!root.IsMap()) return InvalidArgument("config", "the top level must be a mapping");
+  std::map<std::string, const ConfigField*> fields;
+  for (const ConfigField& f : ConfigFields()) fields.emplace(f.key, &f);
+  if (auto e = Apply(root, "", fields, config)) return *e;
+  return config;
+}
+
+Result<ServerConfig> LoadServerConfigFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return InvalidArgument("config", "cannot read '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  Result<ServerConfig> config = ParseServerConfigYaml(text.str());
+  if (!config.ok()) {
+    Error e = config.error();
+    e.message = path + ": " + e.message;
+    return e;
+  }
+  return config;
+}
+
+}  // namespace graspd::server

@@ -1,0 +1,19 @@
+#include "server/grasp_planning_service.h"
+
+#include "server/plan_grasps_reactor.h"
+#include "server/upload_scene_reactor.h"
+
+namespace graspd::server {
+
+grpc::ServerUnaryReactor* GraspPlanningServiceImpl::PlanGrasps(
+    grpc::CallbackServerContext* context, const v1::PlanGraspsRequest* request,
+    v1::PlanGraspsResponse* response) {
+  return new PlanGraspsReactor(context_, context, request, response);  // deletes itself
+}
+
+grpc::ServerReadReactor<v1::UploadSceneRequest>* GraspPlanningServiceImpl::UploadScene(
+    grpc::CallbackServerContext* context, v1::UploadSceneResponse* response) {
+  return new UploadSceneReactor(context_, context, response);  // deletes itself
+}
+
+}  // namespace graspd::server

@@ -1,0 +1,81 @@
+#include "server/graspd_server.h"
+
+#include <chrono>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+
+#include "server/grasp_planning_service.h"
+
+namespace graspd::server {
+
+GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger> logger,
+                           ServiceHooks hooks)
+    : config_(std::move(config)), logger_(std::move(logger)) {
+  if (!logger_) logger_ = std::make_shared<StructuredLogger>(config_.log_format, config_.log_level);
+  pool_ = std::make_unique<PlanningWorkerPool>(EffectiveWorkerThreads(config_),
+                                               static_cast<std::size_t>(config_.queue_capacity));
+  scenes_ = std::make_unique<SceneStore>(config_.scene_store);
+  context_.reset(new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}});
+  service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
+}
+
+GraspdServer::~GraspdServer() { Shutdown(); }
+
+Result<int> GraspdServer::Start() {
+  GRASPD_CHECK_MSG(server_ == nullptr, "GraspdServer::Start called twice");
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+
+  grpc::ServerBuilder builder;
+  builder.AddListeningPort(config_.listen_address, grpc::InsecureServerCredentials(), &port_);
+  builder.RegisterService(service_.get());
+  builder.SetMaxReceiveMessageSize(static_cast<int>(config_.max_message_bytes));
+  builder.SetMaxSendMessageSize(static_cast<int>(config_.max_message_bytes));
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, config_.keepalive_time_ms);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, config_.keepalive_timeout_ms);
+  builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS,
+                             config_.keepalive_permit_without_calls ? 1 : 0);
+  server_ = builder.BuildAndStart();
+  if (server_ == nullptr || port_ == 0) {
+    server_.reset();
+    return InvalidArgument("listen_address", "cannot listen on '" + config_.listen_address + "'");
+  }
+  server_->GetHealthCheckService()->SetServingStatus(kPlanningServiceName, true);
+  logger_->Log(LogSeverity::kInfo, "started",
+               {{"listen_address", config_.listen_address},
+                {"port", std::int64_t{port_}},
+                {"worker_threads", std::int64_t{pool_->threads()}},
+                {"queue_capacity", std::int64_t{config_.queue_capacity}},
+                {"max_message_bytes", config_.max_message_bytes}});
+  return port_;
+}
+
+void GraspdServer::BeginShutdown() {
+  if (server_ == nullptr) return;
+  // Every registered service, "" included, reads NOT_SERVING from now on.
+  server_->GetHealthCheckService()->Shutdown();
+}
+
+void GraspdServer::Shutdown() {
+  std::lock_guard lock(mu_);
+  if (shut_down_) return;
+  shut_down_ = true;
+  if (server_ != nullptr) {
+    logger_->Log(LogSeverity::kInfo, "shutting_down",
+                 {{"drain_timeout_ms", std::int64_t{config_.drain_timeout_ms}}});
+    BeginShutdown();
+    server_->Shutdown(std::chrono::system_clock::now() +
+                      std::chrono::milliseconds(config_.drain_timeout_ms));
+  }
+  // Cancelled calls still queued are answered (CANCELLED) before the threads join.
+  pool_->Shutdown();
+  if (server_ != nullptr) logger_->Log(LogSeverity::kInfo, "stopped", {});
+  logger_->Flush();
+}
+
+void GraspdServer::Wait() {
+  if (server_ != nullptr) server_->Wait();
+}
+
+}  // namespace graspd::server

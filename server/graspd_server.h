@@ -1,0 +1,68 @@
+#pragma once
+// The whole graspd server in one object: GraspPlanningService, grpc.health.v1
+// (overall "" and "graspd.v1.GraspPlanningService") and server reflection, with
+// the configured message-size and keepalive limits, the planning pool and the
+// scene store. Tests start one in-process on "127.0.0.1:0".
+// Start once; Shutdown is idempotent and thread-safe with respect to calls.
+
+#include <memory>
+#include <string>
+
+#include <grpcpp/grpcpp.h>
+
+#include "core/common/result.h"
+#include "server/planning_worker_pool.h"
+#include "server/scene_store.h"
+#include "server/server_config.h"
+#include "server/service_context.h"
+#include "server/structured_logger.h"
+
+namespace graspd::server {
+
+inline constexpr char kPlanningServiceName[] = "graspd.v1.GraspPlanningService";
+
+class GraspPlanningServiceImpl;
+
+class GraspdServer {
+ public:
+  // `logger` null: one is made from the config (stderr). `hooks` are for tests.
+  explicit GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger> logger = nullptr,
+                        ServiceHooks hooks = {});
+  ~GraspdServer();
+  GraspdServer(const GraspdServer&) = delete;
+  GraspdServer& operator=(const GraspdServer&) = delete;
+
+  // Binds config.listen_address and starts serving; returns the bound port
+  // (the chosen one for port 0). INVALID_ARGUMENT (field "listen_address") when
+  // it cannot bind.
+  Result<int> Start();
+
+  // Health turns NOT_SERVING for every service; calls are still accepted, so
+  // load balancers see the change while in-flight work drains.
+  void BeginShutdown();
+  // BeginShutdown, then stop accepting calls; in-flight calls get
+  // config.drain_timeout_ms before they are cancelled; then the workers join.
+  void Shutdown();
+  // Blocks until Shutdown has completed (from another thread).
+  void Wait();
+
+  int port() const { return port_; }
+  const ServerConfig& config() const { return config_; }
+  const PlanningWorkerPool& pool() const { return *pool_; }
+  const SceneStore& scenes() const { return *scenes_; }
+  const ServiceCounters& counters() const { return context_->counters; }
+
+ private:
+  ServerConfig config_;
+  std::shared_ptr<StructuredLogger> logger_;
+  std::unique_ptr<PlanningWorkerPool> pool_;
+  std::unique_ptr<SceneStore> scenes_;
+  std::unique_ptr<ServiceContext> context_;
+  std::unique_ptr<GraspPlanningServiceImpl> service_;
+  std::unique_ptr<grpc::Server> server_;
+  int port_ = 0;
+  std::mutex mu_;
+  bool shut_down_ = false;
+};
+
+}  // namespace graspd::server

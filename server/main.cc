@@ -1,0 +1,45 @@
+// graspd: the grasp-planning gRPC server. `graspd --help` lists every setting.
+#include <pthread.h>
+#include <signal.h>
+
+#include <cstdio>
+#include <string>
+
+#include "server/config_loader.h"
+#include "server/graspd_server.h"
+
+int main(int argc, char** argv) {
+  graspd::server::CommandLineOutcome cli = graspd::server::ParseServerCommandLine(argc, argv);
+  if (!cli.config) {
+    std::fprintf(cli.exit_code == 0 ? stdout : stderr, "%s\n", cli.message.c_str());
+    return cli.exit_code;
+  }
+
+  // Block the stop signals before any thread starts so that every thread
+  // inherits the mask and only sigwait below receives them.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  auto logger = std::make_shared<graspd::server::StructuredLogger>(cli.config->log_format,
+                                                                    cli.config->log_level);
+  graspd::server::GraspdServer server(*cli.config, logger);
+  graspd::Result<int> port = server.Start();
+  if (!port.ok()) {
+    logger->Log(graspd::server::LogSeverity::kError, "start_failed",
+                {{"error", port.error().ToString()}});
+    return 1;
+  }
+  // Machine-readable for scripts that start graspd on port 0.
+  std::printf("graspd listening on port %d\n", *port);
+  std::fflush(stdout);
+
+  int signal_number = 0;
+  sigwait(&stop_signals, &signal_number);
+  logger->Log(graspd::server::LogSeverity::kInfo, "signal",
+              {{"signal", std::string(signal_number == SIGTERM ? "SIGTERM" : "SIGINT")}});
+  server.Shutdown();
+  return 0;
+}

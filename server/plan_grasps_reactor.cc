@@ -1,0 +1,96 @@
+#include "server/plan_grasps_reactor.h"
+
+#include "core/planning/tabletop_planner.h"
+#include "server/plan_response_conversion.h"
+#include "server/request_id.h"
+#include "server/scene_decoding.h"
+#include "server/status_mapping.h"
+
+namespace graspd::server {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+bool IsStop(ErrorCode code) {
+  return code == ErrorCode::kDeadlineExceeded || code == ErrorCode::kCancelled;
+}
+
+}  // namespace
+
+PlanGraspsReactor::PlanGraspsReactor(ServiceContext& service, grpc::CallbackServerContext* context,
+                                     const v1::PlanGraspsRequest* request,
+                                     v1::PlanGraspsResponse* response)
+    : service_(service), context_(context), request_(request), response_(response),
+      log_(service.logger, "/graspd.v1.GraspPlanningService/PlanGrasps", RequestIdFor(*context),
+           context->peer()) {
+  context_->AddTrailingMetadata(kRequestIdKey, log_.request_id());
+  Result<PlanSettings> settings = ConvertPlanSettings(*request_, service_.config);
+  if (!settings.ok()) {
+    Reply(ToGrpcStatus(settings.error()));
+    return;
+  }
+  settings_ = std::move(settings).value();
+  submitted_ = std::chrono::steady_clock::now();
+  if (!service_.pool.TrySubmit([this] { RunOnWorker(); })) {
+    Reply(grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                       "planning queue full (capacity " +
+                           std::to_string(service_.pool.queue_capacity()) + ")"));
+  }
+}
+
+std::optional<ErrorCode> PlanGraspsReactor::StopReason() const {
+  if (std::chrono::system_clock::now() >= context_->deadline()) {
+    return ErrorCode::kDeadlineExceeded;
+  }
+  if (cancelled_.load() || context_->IsCancelled()) return ErrorCode::kCancelled;
+  return std::nullopt;
+}
+
+void PlanGraspsReactor::RunOnWorker() {
+  ServiceCounters& counters = service_.counters;
+  ++counters.plans_started;
+  const double queue_wait_ms = MsSince(submitted_);
+  if (service_.hooks.before_plan) service_.hooks.before_plan();
+
+  const StopToken stop([this, &counters]() -> std::optional<ErrorCode> {
+    std::optional<ErrorCode> reason = StopReason();
+    if (!reason) ++counters.stages_run;
+    return reason;
+  });
+  auto fail = [&](const Error& error) {
+    if (IsStop(error.code)) ++counters.plans_stopped;
+    Reply(ToGrpcStatus(error));
+  };
+
+  if (MaybeError e = stop.Check("decode")) return fail(*e);
+  const auto decode_start = std::chrono::steady_clock::now();
+  Result<std::shared_ptr<const PointCloud>> cloud = DecodeScene(*request_, service_.scenes);
+  if (!cloud.ok()) return fail(cloud.error());
+  const double decode_ms = MsSince(decode_start);
+  const std::string& frame_id = (*cloud)->frame_id;
+  if (MaybeError e = CheckWorkspaceFrame(settings_, frame_id)) return fail(*e);
+
+  const TabletopPlanner planner(settings_.planner_config);
+  Result<PlanResult> result = planner.Plan(**cloud, settings_.request, stop);
+  if (!result.ok()) return fail(result.error());
+
+  AddStageTiming("queue_wait", queue_wait_ms, *response_);
+  AddStageTiming("decode", decode_ms, *response_);
+  FillPlanResponse(*result, frame_id, settings_.planner, *response_);
+  response_->set_request_id(log_.request_id());
+  response_->set_total_ms(log_.ElapsedMs());
+  log_.Add({"objects", static_cast<std::int64_t>(result->objects.size())});
+  log_.Add({"grasps", static_cast<std::int64_t>(result->grasps.size())});
+  ++counters.plans_succeeded;
+  Reply(grpc::Status::OK);
+}
+
+void PlanGraspsReactor::Reply(const grpc::Status& status) {
+  log_.Finish(status);
+  Finish(status);  // `this` may be deleted from here on
+}
+
+}  // namespace graspd::server

@@ -1,0 +1,35 @@
+#pragma once
+// PlanGraspsRequest → what the tabletop planner needs, everything but the
+// scene payload (scene_decoding.h decodes that on a worker). Validation names
+// the offending field: INVALID_ARGUMENT for malformed values, FAILED_PRECONDITION
+// for a target.class_name (no detector yet), UNIMPLEMENTED for a planner this
+// build cannot run. Zero-valued gripper / limits / segmentation members take the
+// server's defaults. Thread-safe (no shared state).
+
+#include <string>
+
+#include "core/common/result.h"
+#include "core/planning/tabletop_planner.h"
+#include "graspd/v1/grasp_planning_service.pb.h"
+#include "server/server_config.h"
+
+namespace graspd::server {
+
+struct PlanSettings {
+  v1::Planner planner = v1::PLANNER_BOX;  // the planner that will run
+  TabletopPlannerConfig planner_config;   // server config with the request's overrides
+  TabletopRequest request;
+  std::string workspace_frame_id;  // empty = the scene's frame
+};
+
+Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,
+                                         const ServerConfig& config);
+
+// INVALID_ARGUMENT when the workspace names a frame other than the scene's.
+MaybeError CheckWorkspaceFrame(const PlanSettings& settings, const std::string& scene_frame_id);
+
+// Gripper with 0-valued members taken from `defaults`; negative or non-finite
+// members, and inconsistent results, are INVALID_ARGUMENT "gripper.<member>".
+Result<Gripper> ConvertGripper(const v1::Gripper& gripper, const Gripper& defaults);
+
+}  // namespace graspd::server

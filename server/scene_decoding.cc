@@ -1,0 +1,144 @@
+#include "server/scene_decoding.h"
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "core/io/packed_cloud.h"
+#include "core/io/rgbd_image.h"
+
+namespace graspd::server {
+namespace {
+
+using CloudPtr = std::shared_ptr<const PointCloud>;
+
+Result<PackedFieldType> ToFieldType(int type, const std::string& field) {
+  switch (type) {
+    case v1::POINT_FIELD_TYPE_INT8: return PackedFieldType::kInt8;
+    case v1::POINT_FIELD_TYPE_UINT8: return PackedFieldType::kUint8;
+    case v1::POINT_FIELD_TYPE_INT16: return PackedFieldType::kInt16;
+    case v1::POINT_FIELD_TYPE_UINT16: return PackedFieldType::kUint16;
+    case v1::POINT_FIELD_TYPE_INT32: return PackedFieldType::kInt32;
+    case v1::POINT_FIELD_TYPE_UINT32: return PackedFieldType::kUint32;
+    case v1::POINT_FIELD_TYPE_FLOAT32: return PackedFieldType::kFloat32;
+    case v1::POINT_FIELD_TYPE_FLOAT64: return PackedFieldType::kFloat64;
+    default:
+      return InvalidArgument(field, type == 0 ? "required" : "unknown value " + std::to_string(type));
+  }
+}
+
+Result<CloudPtr> Share(Result<PointCloud> cloud) {
+  if (!cloud.ok()) return cloud.error();
+  return CloudPtr(std::make_shared<const PointCloud>(std::move(cloud).value()));
+}
+
+Result<CloudPtr> DecodePacked(const v1::PackedPointCloud& in) {
+  if (static_cast<std::uint64_t>(in.width()) * in.height() == 0 || in.data().empty()) {
+    return InvalidArgument("cloud", "empty cloud (width " + std::to_string(in.width()) +
+                                        " x height " + std::to_string(in.height()) + ", " +
+                                        std::to_string(in.data().size()) + " data bytes)");
+  }
+  PackedCloudView view;
+  view.width = in.width();
+  view.height = in.height();
+  view.point_step_bytes = in.point_step_bytes();
+  view.row_step_bytes = in.row_step_bytes();
+  view.data = in.data();
+  view.frame_id = in.frame_id();
+  for (int i = 0; i < in.fields_size(); ++i) {
+    const v1::PointField& f = in.fields(i);
+    Result<PackedFieldType> type =
+        ToFieldType(f.type(), "cloud.fields[" + std::to_string(i) + "].type");
+    if (!type.ok()) return type.error();
+    view.fields.push_back(PackedField{f.name(), f.offset_bytes(), *type, f.count()});
+  }
+  return Share(UnpackCloud(view, "cloud"));
+}
+
+Result<CloudPtr> DecodeFile(const v1::CloudFile& in) {
+  if (in.data().empty()) return InvalidArgument("cloud_file.data", "empty");
+  Result<CloudFileFormat> format =
+      ResolveCloudFileFormat(in.format(), in.data(), "cloud_file.format");
+  if (!format.ok()) return format.error();
+  Result<PointCloud> cloud = ReadCloudFile(in.data(), *format, "cloud_file.data");
+  if (!cloud.ok()) return cloud.error();
+  if (!in.frame_id().empty()) cloud->frame_id = in.frame_id();
+  if (cloud->empty()) return InvalidArgument("cloud_file.data", "the file holds no points");
+  return Share(std::move(cloud));
+}
+
+Result<ImageView> ToImageView(const v1::Image& in, const std::string& field) {
+  ImageView view;
+  view.width_px = in.width_px();
+  view.height_px = in.height_px();
+  view.data = in.data();
+  if (in.depth_scale_m() != 0) view.depth_scale_m = in.depth_scale_m();
+  switch (in.encoding()) {
+    case v1::IMAGE_ENCODING_RGB8: view.encoding = ImageEncoding::kRgb8; break;
+    case v1::IMAGE_ENCODING_DEPTH_U16: view.encoding = ImageEncoding::kDepthU16; break;
+    case v1::IMAGE_ENCODING_DEPTH_F32: view.encoding = ImageEncoding::kDepthF32; break;
+    case v1::IMAGE_ENCODING_PNG: view.encoding = ImageEncoding::kPng; break;
+    case v1::IMAGE_ENCODING_JPEG: view.encoding = ImageEncoding::kJpeg; break;
+    default:
+      return InvalidArgument(field + ".encoding",
+                             in.encoding() == 0 ? "required"
+                                                : "unknown value " + std::to_string(in.encoding()));
+  }
+  if (!(view.depth_scale_m > 0) || !std::isfinite(view.depth_scale_m)) {
+    return InvalidArgument(field + ".depth_scale_m", "must be positive and finite");
+  }
+  return view;
+}
+
+Result<CloudPtr> DecodeRgbd(const v1::RgbdFrame& in) {
+  if (!in.has_depth() || in.depth().data().empty()) {
+    return InvalidArgument("rgbd.depth.data", "empty");
+  }
+  Result<ImageView> depth = ToImageView(in.depth(), "rgbd.depth");
+  if (!depth.ok()) return depth.error();
+  std::optional<ImageView> color;
+  if (in.has_color() && !in.color().data().empty()) {
+    Result<ImageView> c = ToImageView(in.color(), "rgbd.color");
+    if (!c.ok()) return c.error();
+    color = *c;
+  }
+  const v1::CameraIntrinsics& k = in.intrinsics();
+  PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
+                               k.fy_px(),    k.cx_px(),     k.cy_px()};
+  Result<PointCloud> cloud =
+      RgbdToCloud(*depth, color ? &*color : nullptr, intrinsics, "rgbd");
+  if (!cloud.ok()) return cloud.error();
+  cloud->frame_id = in.depth().frame_id();
+  return Share(std::move(cloud));
+}
+
+}  // namespace
+
+Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::string_view bytes,
+                                               const std::string& field) {
+  switch (static_cast<int>(format)) {
+    case v1::CLOUD_FILE_FORMAT_PCD: return CloudFileFormat::kPcd;
+    case v1::CLOUD_FILE_FORMAT_PLY: return CloudFileFormat::kPly;
+    case v1::CLOUD_FILE_FORMAT_UNSPECIFIED:
+      return bytes.starts_with("ply") ? CloudFileFormat::kPly : CloudFileFormat::kPcd;
+    default:
+      return InvalidArgument(field, "unknown value " + std::to_string(static_cast<int>(format)));
+  }
+}
+
+Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneStore& store) {
+  switch (request.scene_case()) {
+    case v1::PlanGraspsRequest::kCloud: return DecodePacked(request.cloud());
+    case v1::PlanGraspsRequest::kCloudFile: return DecodeFile(request.cloud_file());
+    case v1::PlanGraspsRequest::kRgbd: return DecodeRgbd(request.rgbd());
+    case v1::PlanGraspsRequest::kSceneName: {
+      if (request.scene_name().empty()) return InvalidArgument("scene_name", "empty");
+      return store.Find(request.scene_name());
+    }
+    case v1::PlanGraspsRequest::SCENE_NOT_SET: break;
+  }
+  return InvalidArgument("scene", "one of cloud, cloud_file, rgbd, scene_name is required");
+}
+
+}  // namespace graspd::server

@@ -1,0 +1,66 @@
+#include "server/server_config.h"
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+#include <thread>
+
+namespace graspd::server {
+namespace {
+
+MaybeError AtLeast(std::int64_t value, std::int64_t min, const char* key) {
+  if (value < min) {
+    return InvalidArgument(key, "must be at least " + std::to_string(min) + " (got " +
+                                    std::to_string(value) + ")");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+int EffectiveWorkerThreads(const ServerConfig& config) {
+  if (config.worker_threads > 0) return config.worker_threads;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+const char* LogFormatName(LogFormat format) {
+  return format == LogFormat::kJson ? "json" : "text";
+}
+
+MaybeError ValidateServerConfig(const ServerConfig& c) {
+  if (c.listen_address.empty()) return InvalidArgument("listen_address", "must not be empty");
+  const std::array<std::pair<std::int64_t, std::pair<std::int64_t, const char*>>, 11> bounds = {{
+      {c.worker_threads, {0, "worker_threads"}},
+      {c.queue_capacity, {1, "queue_capacity"}},
+      {c.max_message_bytes, {1024, "max_message_bytes"}},
+      {c.keepalive_time_ms, {1, "keepalive.time_ms"}},
+      {c.keepalive_timeout_ms, {1, "keepalive.timeout_ms"}},
+      {c.drain_timeout_ms, {0, "drain_timeout_ms"}},
+      {c.scene_store.max_scenes, {0, "scene_store.max_scenes"}},
+      {c.scene_store.max_total_bytes, {0, "scene_store.max_total_bytes"}},
+      {c.scene_store.max_scene_bytes, {1, "scene_store.max_scene_bytes"}},
+      {c.upload_chunk_max_bytes, {1, "upload_chunk_max_bytes"}},
+      {c.default_max_grasps, {1, "limits.max_grasps"}},
+  }};
+  for (const auto& [value, bound] : bounds) {
+    if (auto e = AtLeast(value, bound.first, bound.second)) return e;
+  }
+  if (c.max_message_bytes > std::int64_t{2'000'000'000}) {
+    return InvalidArgument("max_message_bytes", "must fit in 32 bits (at most 2000000000)");
+  }
+  if (auto e = AtLeast(c.default_max_objects, 1, "limits.max_objects")) return e;
+  constexpr std::array<std::string_view, 7> kLevels = {"trace", "debug",    "info", "warn",
+                                                       "error", "critical", "off"};
+  if (std::find(kLevels.begin(), kLevels.end(), c.log_level) == kLevels.end()) {
+    return InvalidArgument("log.level", "unknown level '" + c.log_level +
+                                            "' (trace, debug, info, warn, error, critical, off)");
+  }
+  if (auto e = ValidateGripper(c.default_gripper, "default_gripper")) return e;
+  if (auto e = ValidateTabletopConfig(c.planner)) {
+    e->field = "planner." + e->field;
+    return e;
+  }
+  return std::nullopt;
+}
+
+}  // namespace graspd::server

@@ -1,0 +1,51 @@
+#pragma once
+// The one typed configuration of the graspd server. Every member has a
+// documented default; a YAML file (--config) and command-line flags override
+// them (see config_loader.h). Plain value type, no thread-safety concerns.
+
+#include <cstdint>
+#include <string>
+
+#include "core/common/result.h"
+#include "core/grasp/gripper.h"
+#include "core/planning/tabletop_planner.h"
+
+namespace graspd::server {
+
+enum class LogFormat { kText, kJson };
+
+struct SceneStoreLimits {
+  std::int64_t max_scenes = 64;                      // stored + uploading
+  std::int64_t max_total_bytes = 1024LL << 20;       // all scenes together (1 GiB)
+  std::int64_t max_scene_bytes = 256LL << 20;        // one upload's declared size (256 MiB)
+};
+
+struct ServerConfig {
+  std::string listen_address = "0.0.0.0:50051";  // host:port; port 0 picks a free port
+  int worker_threads = 0;                        // planning threads; 0 = hardware concurrency
+  int queue_capacity = 16;                       // requests waiting for a worker
+  std::int64_t max_message_bytes = 64LL << 20;   // receive and send limit per message (64 MiB)
+  int keepalive_time_ms = 30'000;                // server pings an idle connection this often
+  int keepalive_timeout_ms = 10'000;             // and drops it when no ack comes in time
+  bool keepalive_permit_without_calls = true;    // clients may ping without open calls
+  int drain_timeout_ms = 5'000;                  // on shutdown, in-flight calls get this long
+  SceneStoreLimits scene_store;
+  std::int64_t upload_chunk_max_bytes = 1LL << 20;  // per UploadScene chunk (1 MiB)
+  LogFormat log_format = LogFormat::kText;
+  std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
+  std::uint32_t default_max_grasps = 16;   // PlanLimits.max_grasps == 0
+  std::uint32_t default_max_objects = 64;  // PlanLimits.max_objects == 0
+  Gripper default_gripper;                 // members a request leaves at 0
+  TabletopPlannerConfig planner;           // pipeline A parameters
+};
+
+// Worker threads actually started (resolves 0 to the hardware concurrency).
+int EffectiveWorkerThreads(const ServerConfig& config);
+
+// INVALID_ARGUMENT naming the config key (e.g. "scene_store.max_scenes") for a
+// value the server cannot run with.
+MaybeError ValidateServerConfig(const ServerConfig& config);
+
+const char* LogFormatName(LogFormat format);
+
+}  // namespace graspd::server

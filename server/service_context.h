@@ -1,0 +1,39 @@
+#pragma once
+// What every graspd call reactor shares: the config, the planning pool, the
+// scene store, the logger, test hooks and counters. Owned by GraspdServer and
+// outlives every call. Thread-safe (the referenced parts are).
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+
+#include "server/planning_worker_pool.h"
+#include "server/scene_store.h"
+#include "server/server_config.h"
+#include "server/structured_logger.h"
+
+namespace graspd::server {
+
+// Test-only seams; production leaves them empty.
+struct ServiceHooks {
+  // Runs on the worker, after the queue and before the first stage of a plan.
+  std::function<void()> before_plan;
+};
+
+struct ServiceCounters {
+  std::atomic<std::uint64_t> plans_started{0};    // picked up by a worker
+  std::atomic<std::uint64_t> plans_succeeded{0};  // answered OK
+  std::atomic<std::uint64_t> plans_stopped{0};    // ended by deadline or cancellation
+  std::atomic<std::uint64_t> stages_run{0};       // stop checks passed (stages started)
+};
+
+struct ServiceContext {
+  const ServerConfig& config;
+  PlanningWorkerPool& pool;
+  SceneStore& scenes;
+  StructuredLogger& logger;
+  ServiceHooks hooks;
+  ServiceCounters counters;
+};
+
+}  // namespace graspd::server

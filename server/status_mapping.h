@@ -1,0 +1,19 @@
+#pragma once
+// The one place graspd::ErrorCode becomes a gRPC status code. The status
+// message is Error::ToString(): "field: reason". Thread-safe.
+
+#include <grpcpp/support/status.h>
+
+#include "core/common/result.h"
+
+namespace graspd::server {
+
+grpc::StatusCode ToGrpcCode(ErrorCode code);
+grpc::Status ToGrpcStatus(const Error& error);
+
+}  // namespace graspd::server
+
+namespace graspd::server {
+// "OK", "INVALID_ARGUMENT", ... as gRPC spells the code.
+const char* StatusCodeName(grpc::StatusCode code);
+}  // namespace graspd::server
