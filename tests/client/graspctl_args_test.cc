@@ -8,9 +8,8 @@
 namespace graspd::graspctl {
 namespace {
 
-ParseOutcome Parse(std::vector<std::string> words) {
-  words.insert(words.begin(), "graspctl");
-  std::vector<const char*> argv;
+ParseOutcome Parse(const std::vector<std::string>& words) {
+  std::vector<const char*> argv = {"graspctl"};
   for (const auto& w : words) argv.push_back(w.c_str());
   return ParseGraspctlArgs(static_cast<int>(argv.size()), argv.data());
 }

@@ -52,7 +52,7 @@ inline graspd::v1::PlanGraspsResponse TinyResponse() {
   box->mutable_pose()->mutable_orientation()->set_w(1.0);
   box->mutable_size_m()->set_x(0.2);
   box->mutable_size_m()->set_y(0.2);
-  box->mutable_size_m()->set_z(0.1);
+  box->mutable_size_m()->set_z(0.12);  // 0.89 to 1.01: holds the face at 0.9 despite float rounding
   o->mutable_centroid()->set_z(0.95);
   auto* g = r.add_grasps();
   g->set_frame_id("cam");

@@ -60,7 +60,7 @@ TEST(RenderPngTest, DepthShadedWithoutColoursAndTopViewWhenUnorganized) {
   grey.colors.clear();
   const cv::Mat shaded = RenderPlan(&grey, testing::TinyResponse());
   // Nearer (the cube face) is brighter than the wall.
-  EXPECT_GT(shaded.at<cv::Vec3b>(30, 39)[0], shaded.at<cv::Vec3b>(2, 2)[0]);
+  EXPECT_GT(shaded.at<cv::Vec3b>(26, 36)[0], shaded.at<cv::Vec3b>(2, 2)[0]);
 
   PointCloud flat = testing::TinyOrganizedCloud();
   flat.height = 1;
@@ -106,7 +106,8 @@ TEST(RenderPlyTest, ObjectPointsColouredAndGraspMarkersAdded) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const auto& p = cloud.points[i];
     expected_inside +=
-        (std::abs(p.x()) <= 0.1 && std::abs(p.y()) <= 0.1 && p.z() >= 0.9 && p.z() <= 1.0) ? 1 : 0;
+        (std::abs(p.x()) <= 0.1 && std::abs(p.y()) <= 0.1 && p.z() >= 0.89 && p.z() <= 1.01) ? 1
+                                                                                             : 0;
   }
   for (const Rgb& c : out.colors) {
     inside += c == object_rgb ? 1 : 0;
