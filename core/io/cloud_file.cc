@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 
 namespace graspd {
@@ -23,15 +24,17 @@ Result<std::string> ReadFileToString(const std::string& path) {
   struct Closer {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) return InvalidArgument(path, "is a directory");
   std::unique_ptr<std::FILE, Closer> file(std::fopen(path.c_str(), "rb"));
   if (!file) return InvalidArgument(path, std::string("cannot open: ") + std::strerror(errno));
   std::string bytes;
-  // Reserving the size avoids regrowing for large files; the loop below still
-  // copes with files whose size is unknown or changing.
-  if (std::fseek(file.get(), 0, SEEK_END) == 0) {
-    const long size = std::ftell(file.get());
-    if (size > 0) bytes.reserve(static_cast<std::size_t>(size));
-    std::rewind(file.get());
+  // Reserving avoids regrowing for large files; the loop below still copes
+  // with pipes and files whose size changes while we read.
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (!ec) bytes.reserve(static_cast<std::size_t>(size));
   }
   char buffer[1 << 16];
   for (;;) {

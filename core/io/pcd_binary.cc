@@ -93,7 +93,7 @@ Result<PointCloud> DecodePcdCompressed(std::string_view body, const PcdHeader& h
   }
   // LZF turns 3 input bytes into at most 264: a larger claim is corrupt, and
   // rejecting it first bounds the allocation by the input size.
-  if (uncompressed / 88 > compressed) {
+  if (std::uint64_t{uncompressed} > std::uint64_t{compressed} * 88) {
     return InvalidArgument(field, "binary_compressed data: " + std::to_string(compressed) +
                                       " compressed bytes cannot hold " +
                                       std::to_string(uncompressed));

@@ -1,4 +1,5 @@
 // WritePcd: x y z [rgb] [normal_x normal_y normal_z], all 4-byte fields.
+// Packed colour is a uint32 in every encoding.
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -33,9 +34,13 @@ std::string Header(const PointCloud& cloud, PcdEncoding encoding) {
     return s;
   };
   std::string h = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z";
-  if (colors) h += " rgb";  // float-typed, as PCL's PointXYZRGB writes it
+  // rgb is declared U (uint32 0x00RRGGBB), as PCL's own writer declares it.
+  if (colors) h += " rgb";
   if (normals) h += " normal_x normal_y normal_z";
-  h += "\nSIZE" + repeat("4") + "\nTYPE" + repeat("F") + "\nCOUNT" + repeat("1");
+  h += "\nSIZE" + repeat("4") + "\nTYPE F F F";
+  if (colors) h += " U";
+  if (normals) h += " F F F";
+  h += "\nCOUNT" + repeat("1");
   h += "\nWIDTH " + std::to_string(organized ? cloud.width : cloud.size());
   h += "\nHEIGHT " + std::to_string(organized ? cloud.height : 1);
   h += "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(cloud.size()) + "\nDATA ";
@@ -64,7 +69,6 @@ void AppendAscii(const FieldValues& v, std::string& out) {
     for (std::size_t f = 0; f < v.count(); ++f) {
       if (f > 0) out.push_back(' ');
       const std::uint32_t bits = v.Bits(f, i);
-      // PCL's convention: packed colour is written as its integer bit pattern.
       if (v.colors && f == 3) {
         AppendNumber(out, bits);
       } else {
