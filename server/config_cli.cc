@@ -1,7 +1,6 @@
 // Command-line flags for every config key, generated from the field table.
 #include <CLI/CLI.hpp>
 
-#include <map>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -18,14 +17,20 @@ CLI::Option* AddFlag(CLI::App& app, const ConfigField& field, ServerConfig& boun
   return std::visit(
       [&](auto* target) -> CLI::Option* {
         using T = std::remove_pointer_t<decltype(target)>;
-        CLI::Option* option = app.add_option(name, *target, help)->capture_default_str();
         if constexpr (std::is_same_v<T, LogFormat>) {
-          const std::map<std::string, LogFormat> names = {{"text", LogFormat::kText},
-                                                          {"json", LogFormat::kJson}};
-          option->transform(CLI::CheckedTransformer(names, CLI::ignore_case));
-          option->default_str(LogFormatName(*target));
+          return app
+              .add_option_function<std::string>(
+                  name,
+                  [target](const std::string& v) {
+                    *target = v == "json" ? LogFormat::kJson : LogFormat::kText;
+                  },
+                  help)
+              ->check(CLI::IsMember({"text", "json"}))
+              ->type_name("text|json")
+              ->default_str(LogFormatName(*target));
+        } else {
+          return app.add_option(name, *target, help)->capture_default_str();
         }
-        return option;
       },
       field.ref(bound));
 }

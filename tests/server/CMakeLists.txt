@@ -1,0 +1,24 @@
+# Server unit tests and service tests against a real graspd on loopback.
+find_package(nlohmann_json REQUIRED)
+
+add_library(graspd_server_test_support STATIC test_server.cc)
+target_link_libraries(graspd_server_test_support PUBLIC graspd_server_lib graspd_core_io
+                      graspd_test_support)
+graspd_target_warnings(graspd_server_test_support)
+
+graspd_test(server_config_test SOURCES server_config_test.cc DEPS graspd_server_config)
+graspd_test(planning_worker_pool_test SOURCES planning_worker_pool_test.cc DEPS graspd_server_pool)
+graspd_test(scene_store_test SOURCES scene_store_test.cc DEPS graspd_server_scene_store)
+graspd_test(structured_logger_test SOURCES structured_logger_test.cc
+            DEPS graspd_server_logging nlohmann_json::nlohmann_json)
+graspd_test(plan_grasps_service_test SOURCES plan_grasps_service_test.cc
+            DEPS graspd_server_test_support)
+graspd_test(plan_grasps_limits_test SOURCES plan_grasps_limits_test.cc
+            DEPS graspd_server_test_support)
+graspd_test(upload_scene_service_test SOURCES upload_scene_service_test.cc
+            DEPS graspd_server_test_support)
+graspd_test(health_service_test SOURCES health_service_test.cc DEPS graspd_server_test_support)
+graspd_test(graspd_binary_test SOURCES graspd_binary_test.cc
+            DEPS graspd_server_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(graspd_binary_test PRIVATE GRASPD_BINARY="$<TARGET_FILE:graspd>")
+add_dependencies(graspd_binary_test graspd)

@@ -1,0 +1,45 @@
+# graspd example configuration: every key with its default. Pass it with
+# `graspd --config server/graspd.example.yaml`; flags given on the command line
+# override it (e.g. --queue-capacity 32). Unknown keys are an error.
+listen_address: 0.0.0.0:50051   # port 0 picks a free port
+worker_threads: 0               # planning threads; 0 = hardware concurrency
+queue_capacity: 16              # waiting planning requests; more get RESOURCE_EXHAUSTED
+max_message_bytes: 67108864     # 64 MiB, receive and send
+keepalive:
+  time_ms: 30000
+  timeout_ms: 10000
+  permit_without_calls: true
+drain_timeout_ms: 5000          # SIGTERM/SIGINT: time in-flight calls get to finish
+scene_store:
+  max_scenes: 64
+  max_total_bytes: 1073741824   # 1 GiB over all uploaded scenes
+  max_scene_bytes: 268435456    # 256 MiB per upload
+upload_chunk_max_bytes: 1048576 # 1 MiB per UploadScene chunk
+log:
+  format: text                  # text | json (one JSON object per line)
+  level: info                   # trace, debug, info, warn, error, critical, off
+limits:
+  max_grasps: 16                # when a request leaves limits.max_grasps at 0
+  max_objects: 64
+default_gripper:                # an OnRobot RG2; used for each gripper member a request leaves at 0
+  name: parallel_jaw
+  max_opening_m: 0.11
+  min_opening_m: 0.0
+  finger_depth_m: 0.04
+  finger_width_m: 0.02
+  finger_thickness_m: 0.01
+  opening_margin_m: 0.01
+  max_force_n: 40.0
+planner:                        # pipeline A (TabletopPlannerConfig)
+  voxel_size_m: 0.005
+  plane_distance_m: 0.01
+  plane_iterations: 200
+  plane_max_tilt_deg: 20.0
+  cluster_tolerance_m: 0.02
+  min_cluster_points: 40
+  max_cluster_points: 200000
+  min_object_height_m: 0.015
+  max_object_height_m: 0.6
+  object_clearance_m: 0.012
+  box_margin_m: 0.0
+  seed: 42
