@@ -78,17 +78,25 @@ TEST_F(ClientServerTest, PlanOnTheExampleFindsItsObjects) {
   EXPECT_EQ(response.frame_id(), "camera");
   EXPECT_TRUE(response.has_support_plane());
   EXPECT_GT(response.stage_timings_size(), 0);
-  // Every synthetic object is found, within 2 cm of its true centre.
+  // Every synthetic object is found: its centroid within 1.5 cm of the centroid
+  // of the points the camera saw of it (the planner only sees the near side).
   auto scene = SyntheticTabletopScene::Create();
   ASSERT_TRUE(scene.ok());
-  ASSERT_EQ(response.objects_size(), static_cast<int>(scene->truth().objects.size()));
-  for (const auto& truth : scene->truth().objects) {
+  const auto& truth = scene->truth().objects;
+  ASSERT_EQ(response.objects_size(), static_cast<int>(truth.size()));
+  std::vector<Eigen::Vector3d> seen(truth.size(), Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < scene->cloud().size(); ++i) {
+    const int label = scene->pixel_labels()[i];
+    if (label >= 0) seen[label] += scene->cloud().points[i].cast<double>();
+  }
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const Eigen::Vector3d expected = seen[k] / static_cast<double>(truth[k].visible_points);
     double best = 1e9;
     for (const auto& o : response.objects()) {
       const Eigen::Vector3d c(o.centroid().x(), o.centroid().y(), o.centroid().z());
-      best = std::min(best, (c - truth.centroid_C).norm());
+      best = std::min(best, (c - expected).norm());
     }
-    EXPECT_LT(best, 0.02) << truth.label;
+    EXPECT_LT(best, 0.015) << truth[k].label;
   }
   EXPECT_GE(response.grasps_size(), 1);
 }
