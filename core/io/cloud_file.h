@@ -19,23 +19,28 @@ enum class CloudFileFormat { kPcd, kPly };
 enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
 enum class PlyEncoding { kAscii, kBinaryLittleEndian };
 
-// PCD v0.6/v0.7 (ascii, binary, binary_compressed with LZF). Reads x y z
-// (float32 or float64), colour from rgb / rgba (packed as float or uint32) and
-// normals from normal_x/normal_y/normal_z when present; other fields are
-// skipped. Organized when HEIGHT > 1. VIEWPOINT is ignored.
+// PCD v0.5-v0.7 (ascii, binary, binary_compressed with LZF). Reads x y z
+// (float32 or float64), colour from rgb / rgba (4 bytes of any TYPE holding
+// 0x??RRGGBB; in ASCII either the integer or the float spelling) and normals
+// from normal_x/normal_y/normal_z when present; other fields, of any COUNT,
+// are skipped. Organized when HEIGHT > 1. VIEWPOINT is ignored. Points are
+// copied bit for bit (NaN stays NaN).
 Result<PointCloud> ReadPcd(std::string_view bytes, const std::string& field_prefix = "cloud_file");
 
 // PLY 1.0 (ascii, binary_little_endian, binary_big_endian). Reads the "vertex"
-// element: x y z, red green blue (uchar), nx ny nz; other elements (faces) are
-// skipped. Always unorganized.
+// element: x y z, red green blue (integer types 0-255, float types 0-1), nx ny
+// nz, any scalar type; list properties and other elements (faces, before or
+// after the vertices) are skipped. Always unorganized.
 Result<PointCloud> ReadPly(std::string_view bytes, const std::string& field_prefix = "cloud_file");
 
 // Dispatches on `format`.
 Result<PointCloud> ReadCloudFile(std::string_view bytes, CloudFileFormat format,
                                  const std::string& field_prefix = "cloud_file");
 
-// Writers emit x y z, plus rgb (PCD) / red green blue (PLY) when the cloud has
-// colours and normals when it has them. Organized clouds keep WIDTH/HEIGHT in PCD.
+// Writers emit x y z, plus rgb (PCD: TYPE U, 0x00RRGGBB, as PCL writes it) /
+// red green blue (PLY: uchar) when the cloud has colours and normals when it
+// has them. Organized clouds keep WIDTH/HEIGHT in PCD. ASCII floats use the
+// shortest text that reads back to the same float.
 std::string WritePcd(const PointCloud& cloud, PcdEncoding encoding);
 std::string WritePly(const PointCloud& cloud, PlyEncoding encoding);
 

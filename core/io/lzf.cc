@@ -44,13 +44,19 @@ std::string LzfDecompress(std::string_view in, char* out, std::size_t out_size) 
   while (ip < in_end) {
     const std::size_t pos = static_cast<std::size_t>(ip - in_begin);
     const unsigned ctrl = *ip++;
+    const auto in_left = static_cast<std::size_t>(in_end - ip);
+    const auto out_left = static_cast<std::size_t>(out_end - op);
     if (ctrl < 32) {
       const std::size_t run = ctrl + 1;
-      if (static_cast<std::size_t>(in_end - ip) < run)
-        return At("literal run past end of input", pos);
-      if (static_cast<std::size_t>(out_end - op) < run)
-        return At("literal run past end of output", pos);
-      std::memcpy(op, ip, run);
+      if (in_left < run) return At("literal run past end of input", pos);
+      if (out_left < run) return At("literal run past end of output", pos);
+      // A fixed 32-byte copy is much faster than a variable one; the bytes it
+      // writes past the run are overwritten by what follows.
+      if (in_left >= kMaxLiteralRun && out_left >= kMaxLiteralRun) {
+        std::memcpy(op, ip, kMaxLiteralRun);
+      } else {
+        std::memcpy(op, ip, run);
+      }
       ip += run;
       op += run;
       continue;
@@ -66,15 +72,26 @@ std::string LzfDecompress(std::string_view in, char* out, std::size_t out_size) 
     if (distance > static_cast<std::size_t>(op - out)) {
       return At("back reference before start of output", pos);
     }
-    if (static_cast<std::size_t>(out_end - op) < len)
-      return At("back reference past end of output", pos);
+    if (out_left < len) return At("back reference past end of output", pos);
     const char* ref = op - distance;
-    if (distance >= len) {
+    if (distance >= 16 && out_left >= len + 16) {
+      // Each 16-byte block reads only bytes already written.
+      for (std::size_t i = 0; i < len; i += 16) std::memcpy(op + i, ref + i, 16);
+      op += len;
+    } else if (distance >= len) {
       std::memcpy(op, ref, len);
       op += len;
     } else {
-      // Overlapping reference: repeats the last `distance` bytes, byte by byte.
-      for (std::size_t i = 0; i < len; ++i) *op++ = *ref++;
+      // Overlapping: the output repeats with period `distance`. Copying from
+      // `ref` blocks of op - ref bytes (a growing multiple of the period)
+      // keeps that period and needs only log(len / distance) copies.
+      char* const end = op + len;
+      while (op < end) {
+        const auto chunk =
+            std::min(static_cast<std::size_t>(op - ref), static_cast<std::size_t>(end - op));
+        std::memcpy(op, ref, chunk);
+        op += chunk;
+      }
     }
   }
   if (op != out_end) {

@@ -17,10 +17,12 @@ namespace graspd {
 enum class PackedFieldType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
 
 struct PackedField {
-  std::string name;  // x, y, z required; rgb / rgba; r, g, b; normal_x/y/z
+  // x, y, z required (float32/float64); rgb / rgba (4 bytes, 0x??RRGGBB) or
+  // r, g, b / red, green, blue (integers 0-255, floats 0-1); normal_x/y/z.
+  std::string name;
   std::uint32_t offset_bytes = 0;
   PackedFieldType type = PackedFieldType::kFloat32;
-  std::uint32_t count = 1;
+  std::uint32_t count = 1;  // 0 (proto3's unset) is read as 1
 };
 
 // A view of packed records; `data` is not owned and must outlive the call.

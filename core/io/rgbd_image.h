@@ -31,7 +31,9 @@ struct ImageView {
 // single-channel. INVALID_ARGUMENT naming "<prefix>.depth.data" /
 // "<prefix>.intrinsics.fx_px" / "<prefix>.color.width_px" ... for a size that
 // does not match, a non-positive focal length, an undecodable image or a
-// colour image whose size differs from the depth image.
+// colour image whose size differs from the depth image. PNG/JPEG sizes are
+// read from the file header and checked before decoding, and intrinsics above
+// 2^26 pixels are refused, so a hostile header cannot force a huge allocation.
 Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
                                const PinholeIntrinsics& intrinsics,
                                const std::string& field_prefix = "rgbd");

@@ -131,7 +131,9 @@ TEST(CorruptInputTest, TruncationAtManyLengths) {
 TEST(CorruptInputTest, HeaderByteFlips) {
   std::vector<Sample> samples = SmallSamples();
   for (Sample& s : RealSamples()) {
-    if (s.bytes.size() < 6'000'000 && s.name.find("table_mug") == std::string::npos) {
+    // Every flip re-reads the whole file: keep to the small ones and the one
+    // compressed organized scene.
+    if (s.bytes.size() < 300'000 || s.name.find("table_scene") != std::string::npos) {
       samples.push_back(std::move(s));
     }
   }
