@@ -13,7 +13,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmodbus-dev libtbb-dev
   clang-format
-  procps
+  procps python3 util-linux
 )
 
 # Node.js/npm are only needed for buf; use the machine's own when present

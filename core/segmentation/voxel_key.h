@@ -64,25 +64,25 @@ class CellIndexMap {
     std::size_t cap = 16;
     while (cap < 2 * expected_keys) cap <<= 1;
     mask_ = cap - 1;
-    keys_.assign(cap, kEmpty);
-    values_.resize(cap);
+    slots_.assign(cap, Slot{});
   }
 
   // The value for `key`, inserting the next dense index when absent.
   std::uint32_t FindOrInsert(std::uint64_t key, bool* inserted) {
     std::size_t slot = Hash(key) & mask_;
     while (true) {
-      if (keys_[slot] == key) {
+      Slot& s = slots_[slot];
+      if (s.key == key) {
         *inserted = false;
-        return values_[slot];
+        return s.value;
       }
-      if (keys_[slot] == kEmpty) {
+      if (s.key == kEmpty) {
         if (size_ + 1 > (mask_ + 1) / 2) {
           Grow();
           return FindOrInsert(key, inserted);
         }
-        keys_[slot] = key;
-        values_[slot] = size_;
+        s.key = key;
+        s.value = size_;
         *inserted = true;
         return size_++;
       }
@@ -93,8 +93,9 @@ class CellIndexMap {
   std::uint32_t Find(std::uint64_t key) const {
     std::size_t slot = Hash(key) & mask_;
     while (true) {
-      if (keys_[slot] == key) return values_[slot];
-      if (keys_[slot] == kEmpty) return kAbsent;
+      const Slot& s = slots_[slot];
+      if (s.key == key) return s.value;
+      if (s.key == kEmpty) return kAbsent;
       slot = (slot + 1) & mask_;
     }
   }
@@ -102,31 +103,33 @@ class CellIndexMap {
   std::uint32_t size() const { return size_; }
 
  private:
+  // Packed keys never have the top bit set (3 x 21 bits), so it marks empty.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  // Key and value side by side: a probe costs one cache line, not two.
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    std::uint32_t value = 0;
+  };
+
   void Grow() {
-    std::vector<std::uint64_t> old_keys(2 * (mask_ + 1), kEmpty);
-    std::vector<std::uint32_t> old_values(2 * (mask_ + 1));
-    old_keys.swap(keys_);
-    old_values.swap(values_);
-    mask_ = keys_.size() - 1;
-    for (std::size_t s = 0; s < old_keys.size(); ++s) {
-      if (old_keys[s] == kEmpty) continue;
-      std::size_t slot = Hash(old_keys[s]) & mask_;
-      while (keys_[slot] != kEmpty) slot = (slot + 1) & mask_;
-      keys_[slot] = old_keys[s];
-      values_[slot] = old_values[s];
+    std::vector<Slot> old(2 * (mask_ + 1));
+    old.swap(slots_);
+    mask_ = slots_.size() - 1;
+    for (const Slot& s : old) {
+      if (s.key == kEmpty) continue;
+      std::size_t slot = Hash(s.key) & mask_;
+      while (slots_[slot].key != kEmpty) slot = (slot + 1) & mask_;
+      slots_[slot] = s;
     }
   }
 
-  // Packed keys never have the top bit set (3 x 21 bits), so it marks empty.
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static std::size_t Hash(std::uint64_t k) {
     k ^= k >> 33;
     k *= 0xff51afd7ed558ccdULL;
     k ^= k >> 33;
     return static_cast<std::size_t>(k);
   }
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> values_;
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   std::uint32_t size_ = 0;
 };
