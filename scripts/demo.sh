@@ -5,18 +5,22 @@
 #   out/demo.json  the answer (protobuf JSON, the proto's field names)
 #   out/demo.png   boxes and grasps drawn over the camera image
 #   out/demo.ply   the cloud with objects coloured and grasp markers
-# then stop the server. Needs no outside data.
+# then stop the server. Needs no outside data. GRASPD_BUILD_DIR picks another
+# build folder (default build/).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
 bash scripts/setup.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-make -C build -j2 graspd graspctl
+BUILD="${GRASPD_BUILD_DIR:-build}"
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
+make -C "$BUILD" -j2 graspd graspctl
 
-GRASPD="$(find build -type f -name graspd -perm -u+x | head -n 1)"
-GRASPCTL="$(find build -type f -name graspctl -perm -u+x | head -n 1)"
+GRASPD="$BUILD/server/graspd"
+GRASPCTL="$BUILD/client/graspctl"
+[[ -x "$GRASPD" ]] || GRASPD="$(find "$BUILD" -type f -name graspd -perm -u+x | head -n 1)"
+[[ -x "$GRASPCTL" ]] || GRASPCTL="$(find "$BUILD" -type f -name graspctl -perm -u+x | head -n 1)"
 [[ -n "$GRASPD" && -n "$GRASPCTL" ]] || { echo "demo: build produced no graspd/graspctl" >&2; exit 1; }
 
 PORT=50051
