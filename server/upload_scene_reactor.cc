@@ -139,6 +139,9 @@ void UploadSceneReactor::ParseAndCommit() {
 }
 
 void UploadSceneReactor::Reply(const grpc::Status& status) {
+  // Release an unfinished upload's bytes before the caller hears the outcome.
+  reservation_.reset();
+  bytes_ = std::string();
   log_.Finish(status);
   Finish(status);  // `this` may be deleted from here on
 }

@@ -1,5 +1,6 @@
 // The graspd executable: serves on a port it picks, turns SIGTERM into a clean
 // exit 0 after draining, and logs JSON lines when asked to.
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>

@@ -93,16 +93,18 @@ TEST(PlanGraspsLimitsTest, DeadlineExceededStopsTheWorker) {
   const auto path = graspd::testing::DataPath("clouds/gpd/table_mug.pcd");
   GRASPD_REQUIRE_DATA(path);
   ServiceHooks hooks;
-  hooks.before_plan = [] { std::this_thread::sleep_for(300ms); };
+  hooks.before_plan = [] { std::this_thread::sleep_for(1500ms); };
   TestServer server(TestConfig(), hooks);
+  ASSERT_EQ(CheckHealth(server.channel(), ""), 1);  // connected: the deadline is all planning
   grpc::ClientContext context;
-  context.set_deadline(std::chrono::system_clock::now() + 50ms);
+  context.set_deadline(std::chrono::system_clock::now() + 500ms);
   v1::PlanGraspsResponse response;
   grpc::Status status = server.stub().PlanGrasps(&context, CloudFileRequest(TableMug()), &response);
   EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
 
   const ServiceCounters& counters = server.server().counters();
-  ASSERT_TRUE(WaitFor([&] { return counters.plans_stopped.load() == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return counters.plans_stopped.load() == 1; }))
+      << "started " << counters.plans_started.load() << ", log:\n" << server.log_text();
   EXPECT_TRUE(server.server().pool().WaitIdle(2s));
   EXPECT_EQ(counters.plans_started.load(), 1u);
   EXPECT_EQ(counters.stages_run.load(), 0u);  // not one stage ran after the deadline
