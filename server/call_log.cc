@@ -6,8 +6,11 @@ namespace graspd::server {
 
 CallLog::CallLog(StructuredLogger& logger, std::string method, std::string request_id,
                  std::string peer)
-    : logger_(logger), method_(std::move(method)), request_id_(std::move(request_id)),
-      peer_(std::move(peer)), start_(std::chrono::steady_clock::now()) {}
+    : logger_(logger),
+      method_(std::move(method)),
+      request_id_(std::move(request_id)),
+      peer_(std::move(peer)),
+      start_(std::chrono::steady_clock::now()) {}
 
 double CallLog::ElapsedMs() const {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)

@@ -2,8 +2,10 @@
 
 namespace graspd::server {
 
-#define GRASPD_CONFIG_FIELD(key, member, help) \
-  ConfigField { key, help, [](ServerConfig& c) -> ConfigFieldRef { return &c.member; } }
+#define GRASPD_CONFIG_FIELD(key, member, help)                             \
+  ConfigField {                                                            \
+    key, help, [](ServerConfig& c) -> ConfigFieldRef { return &c.member; } \
+  }
 
 const std::vector<ConfigField>& ConfigFields() {
   static const std::vector<ConfigField> kFields = {
@@ -49,8 +51,7 @@ const std::vector<ConfigField>& ConfigFields() {
                           "finger length along the approach, m"),
       GRASPD_CONFIG_FIELD("default_gripper.finger_width_m", default_gripper.finger_width_m,
                           "finger extent along the grasp y axis, m"),
-      GRASPD_CONFIG_FIELD("default_gripper.finger_thickness_m",
-                          default_gripper.finger_thickness_m,
+      GRASPD_CONFIG_FIELD("default_gripper.finger_thickness_m", default_gripper.finger_thickness_m,
                           "finger extent along the closing axis, m"),
       GRASPD_CONFIG_FIELD("default_gripper.opening_margin_m", default_gripper.opening_margin_m,
                           "added to the object's extent across the jaws, m"),

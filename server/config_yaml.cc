@@ -39,15 +39,15 @@ MaybeError ReadScalar(const YAML::Node& node, const std::string& key, ConfigFiel
         } else {
           if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) {
             if (!text.empty() && text[0] == '-') {
-              return InvalidArgument(key, std::string("expected ") + TypeName<T>() + ", got '" +
-                                              text + "'");
+              return InvalidArgument(
+                  key, std::string("expected ") + TypeName<T>() + ", got '" + text + "'");
             }
           }
           try {
             *out = node.as<T>();
           } catch (const YAML::Exception&) {
-            return InvalidArgument(key, std::string("expected ") + TypeName<T>() + ", got '" +
-                                            text + "'");
+            return InvalidArgument(
+                key, std::string("expected ") + TypeName<T>() + ", got '" + text + "'");
           }
           return std::nullopt;
         }

@@ -5,9 +5,9 @@
 
 namespace graspd::server {
 
-grpc::ServerUnaryReactor* GraspPlanningServiceImpl::PlanGrasps(
-    grpc::CallbackServerContext* context, const v1::PlanGraspsRequest* request,
-    v1::PlanGraspsResponse* response) {
+grpc::ServerUnaryReactor* GraspPlanningServiceImpl::PlanGrasps(grpc::CallbackServerContext* context,
+                                                               const v1::PlanGraspsRequest* request,
+                                                               v1::PlanGraspsResponse* response) {
   return new PlanGraspsReactor(context_, context, request, response);  // deletes itself
 }
 

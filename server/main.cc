@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   auto logger = std::make_shared<graspd::server::StructuredLogger>(cli.config->log_format,
-                                                                    cli.config->log_level);
+                                                                   cli.config->log_level);
   graspd::server::GraspdServer server(*cli.config, logger);
   graspd::Result<int> port = server.Start();
   if (!port.ok()) {

@@ -23,7 +23,10 @@ bool IsStop(ErrorCode code) {
 PlanGraspsReactor::PlanGraspsReactor(ServiceContext& service, grpc::CallbackServerContext* context,
                                      const v1::PlanGraspsRequest* request,
                                      v1::PlanGraspsResponse* response)
-    : service_(service), context_(context), request_(request), response_(response),
+    : service_(service),
+      context_(context),
+      request_(request),
+      response_(response),
       log_(service.logger, "/graspd.v1.GraspPlanningService/PlanGrasps", RequestIdFor(*context),
            context->peer()) {
   context_->AddTrailingMetadata(kRequestIdKey, log_.request_id());
@@ -35,9 +38,9 @@ PlanGraspsReactor::PlanGraspsReactor(ServiceContext& service, grpc::CallbackServ
   settings_ = std::move(settings).value();
   submitted_ = std::chrono::steady_clock::now();
   if (!service_.pool.TrySubmit([this] { RunOnWorker(); })) {
-    Reply(grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
-                       "planning queue full (capacity " +
-                           std::to_string(service_.pool.queue_capacity()) + ")"));
+    Reply(grpc::Status(
+        grpc::StatusCode::RESOURCE_EXHAUSTED,
+        "planning queue full (capacity " + std::to_string(service_.pool.queue_capacity()) + ")"));
   }
 }
 

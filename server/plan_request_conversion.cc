@@ -26,8 +26,8 @@ Eigen::Vector3d ToEigen(const v1::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 // 0 = default; negative or non-finite is an error.
 MaybeError Override(double requested, double& target, const std::string& field) {
   if (!std::isfinite(requested) || requested < 0) {
-    return InvalidArgument(field, "must be positive, or 0 for the server default (got " +
-                                      Number(requested) + ")");
+    return InvalidArgument(
+        field, "must be positive, or 0 for the server default (got " + Number(requested) + ")");
   }
   if (requested > 0) target = requested;
   return std::nullopt;
@@ -78,9 +78,9 @@ MaybeError ConvertTarget(const v1::Target& target, TabletopRequest& out) {
     case v1::Target::kImageBox: {
       const v1::ImageBox& b = target.image_box();
       if (b.width_px() <= 0 || b.height_px() <= 0) {
-        return InvalidArgument(b.width_px() <= 0 ? "target.image_box.width_px"
-                                                 : "target.image_box.height_px",
-                               "must be positive");
+        return InvalidArgument(
+            b.width_px() <= 0 ? "target.image_box.width_px" : "target.image_box.height_px",
+            "must be positive");
       }
       out.target_image_box = ImageBox{b.x_px(), b.y_px(), b.width_px(), b.height_px()};
       return std::nullopt;
@@ -122,17 +122,19 @@ MaybeError ApplySegmentation(const v1::SegmentationOptions& s, TabletopPlannerCo
 Result<Gripper> ConvertGripper(const v1::Gripper& in, const Gripper& defaults) {
   Gripper g = defaults;
   if (!in.name().empty()) g.name = in.name();
-  const std::pair<double, double*> members[] = {
-      {in.max_opening_m(), &g.max_opening_m},     {in.min_opening_m(), &g.min_opening_m},
-      {in.finger_depth_m(), &g.finger_depth_m},   {in.finger_width_m(), &g.finger_width_m},
-      {in.finger_thickness_m(), &g.finger_thickness_m},
-      {in.opening_margin_m(), &g.opening_margin_m}, {in.max_force_n(), &g.max_force_n}};
-  const char* names[] = {"max_opening_m",      "min_opening_m",    "finger_depth_m",
-                         "finger_width_m",     "finger_thickness_m", "opening_margin_m",
+  const std::pair<double, double*> members[] = {{in.max_opening_m(), &g.max_opening_m},
+                                                {in.min_opening_m(), &g.min_opening_m},
+                                                {in.finger_depth_m(), &g.finger_depth_m},
+                                                {in.finger_width_m(), &g.finger_width_m},
+                                                {in.finger_thickness_m(), &g.finger_thickness_m},
+                                                {in.opening_margin_m(), &g.opening_margin_m},
+                                                {in.max_force_n(), &g.max_force_n}};
+  const char* names[] = {"max_opening_m",  "min_opening_m",      "finger_depth_m",
+                         "finger_width_m", "finger_thickness_m", "opening_margin_m",
                          "max_force_n"};
   for (std::size_t i = 0; i < std::size(members); ++i) {
-    if (auto e = Override(members[i].first, *members[i].second,
-                          std::string("gripper.") + names[i])) {
+    if (auto e =
+            Override(members[i].first, *members[i].second, std::string("gripper.") + names[i])) {
       return *e;
     }
   }

@@ -15,16 +15,25 @@ using CloudPtr = std::shared_ptr<const PointCloud>;
 
 Result<PackedFieldType> ToFieldType(int type, const std::string& field) {
   switch (type) {
-    case v1::POINT_FIELD_TYPE_INT8: return PackedFieldType::kInt8;
-    case v1::POINT_FIELD_TYPE_UINT8: return PackedFieldType::kUint8;
-    case v1::POINT_FIELD_TYPE_INT16: return PackedFieldType::kInt16;
-    case v1::POINT_FIELD_TYPE_UINT16: return PackedFieldType::kUint16;
-    case v1::POINT_FIELD_TYPE_INT32: return PackedFieldType::kInt32;
-    case v1::POINT_FIELD_TYPE_UINT32: return PackedFieldType::kUint32;
-    case v1::POINT_FIELD_TYPE_FLOAT32: return PackedFieldType::kFloat32;
-    case v1::POINT_FIELD_TYPE_FLOAT64: return PackedFieldType::kFloat64;
+    case v1::POINT_FIELD_TYPE_INT8:
+      return PackedFieldType::kInt8;
+    case v1::POINT_FIELD_TYPE_UINT8:
+      return PackedFieldType::kUint8;
+    case v1::POINT_FIELD_TYPE_INT16:
+      return PackedFieldType::kInt16;
+    case v1::POINT_FIELD_TYPE_UINT16:
+      return PackedFieldType::kUint16;
+    case v1::POINT_FIELD_TYPE_INT32:
+      return PackedFieldType::kInt32;
+    case v1::POINT_FIELD_TYPE_UINT32:
+      return PackedFieldType::kUint32;
+    case v1::POINT_FIELD_TYPE_FLOAT32:
+      return PackedFieldType::kFloat32;
+    case v1::POINT_FIELD_TYPE_FLOAT64:
+      return PackedFieldType::kFloat64;
     default:
-      return InvalidArgument(field, type == 0 ? "required" : "unknown value " + std::to_string(type));
+      return InvalidArgument(field,
+                             type == 0 ? "required" : "unknown value " + std::to_string(type));
   }
 }
 
@@ -75,15 +84,25 @@ Result<ImageView> ToImageView(const v1::Image& in, const std::string& field) {
   view.data = in.data();
   if (in.depth_scale_m() != 0) view.depth_scale_m = in.depth_scale_m();
   switch (in.encoding()) {
-    case v1::IMAGE_ENCODING_RGB8: view.encoding = ImageEncoding::kRgb8; break;
-    case v1::IMAGE_ENCODING_DEPTH_U16: view.encoding = ImageEncoding::kDepthU16; break;
-    case v1::IMAGE_ENCODING_DEPTH_F32: view.encoding = ImageEncoding::kDepthF32; break;
-    case v1::IMAGE_ENCODING_PNG: view.encoding = ImageEncoding::kPng; break;
-    case v1::IMAGE_ENCODING_JPEG: view.encoding = ImageEncoding::kJpeg; break;
+    case v1::IMAGE_ENCODING_RGB8:
+      view.encoding = ImageEncoding::kRgb8;
+      break;
+    case v1::IMAGE_ENCODING_DEPTH_U16:
+      view.encoding = ImageEncoding::kDepthU16;
+      break;
+    case v1::IMAGE_ENCODING_DEPTH_F32:
+      view.encoding = ImageEncoding::kDepthF32;
+      break;
+    case v1::IMAGE_ENCODING_PNG:
+      view.encoding = ImageEncoding::kPng;
+      break;
+    case v1::IMAGE_ENCODING_JPEG:
+      view.encoding = ImageEncoding::kJpeg;
+      break;
     default:
-      return InvalidArgument(field + ".encoding",
-                             in.encoding() == 0 ? "required"
-                                                : "unknown value " + std::to_string(in.encoding()));
+      return InvalidArgument(
+          field + ".encoding",
+          in.encoding() == 0 ? "required" : "unknown value " + std::to_string(in.encoding()));
   }
   if (!(view.depth_scale_m > 0) || !std::isfinite(view.depth_scale_m)) {
     return InvalidArgument(field + ".depth_scale_m", "must be positive and finite");
@@ -106,8 +125,7 @@ Result<CloudPtr> DecodeRgbd(const v1::RgbdFrame& in) {
   const v1::CameraIntrinsics& k = in.intrinsics();
   PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
                                k.fy_px(),    k.cx_px(),     k.cy_px()};
-  Result<PointCloud> cloud =
-      RgbdToCloud(*depth, color ? &*color : nullptr, intrinsics, "rgbd");
+  Result<PointCloud> cloud = RgbdToCloud(*depth, color ? &*color : nullptr, intrinsics, "rgbd");
   if (!cloud.ok()) return cloud.error();
   cloud->frame_id = in.depth().frame_id();
   return Share(std::move(cloud));
@@ -118,8 +136,10 @@ Result<CloudPtr> DecodeRgbd(const v1::RgbdFrame& in) {
 Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::string_view bytes,
                                                const std::string& field) {
   switch (static_cast<int>(format)) {
-    case v1::CLOUD_FILE_FORMAT_PCD: return CloudFileFormat::kPcd;
-    case v1::CLOUD_FILE_FORMAT_PLY: return CloudFileFormat::kPly;
+    case v1::CLOUD_FILE_FORMAT_PCD:
+      return CloudFileFormat::kPcd;
+    case v1::CLOUD_FILE_FORMAT_PLY:
+      return CloudFileFormat::kPly;
     case v1::CLOUD_FILE_FORMAT_UNSPECIFIED:
       return bytes.starts_with("ply") ? CloudFileFormat::kPly : CloudFileFormat::kPcd;
     default:
@@ -129,14 +149,18 @@ Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::
 
 Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneStore& store) {
   switch (request.scene_case()) {
-    case v1::PlanGraspsRequest::kCloud: return DecodePacked(request.cloud());
-    case v1::PlanGraspsRequest::kCloudFile: return DecodeFile(request.cloud_file());
-    case v1::PlanGraspsRequest::kRgbd: return DecodeRgbd(request.rgbd());
+    case v1::PlanGraspsRequest::kCloud:
+      return DecodePacked(request.cloud());
+    case v1::PlanGraspsRequest::kCloudFile:
+      return DecodeFile(request.cloud_file());
+    case v1::PlanGraspsRequest::kRgbd:
+      return DecodeRgbd(request.rgbd());
     case v1::PlanGraspsRequest::kSceneName: {
       if (request.scene_name().empty()) return InvalidArgument("scene_name", "empty");
       return store.Find(request.scene_name());
     }
-    case v1::PlanGraspsRequest::SCENE_NOT_SET: break;
+    case v1::PlanGraspsRequest::SCENE_NOT_SET:
+      break;
   }
   return InvalidArgument("scene", "one of cloud, cloud_file, rgbd, scene_name is required");
 }

@@ -8,7 +8,8 @@ SceneStore::Reservation::Reservation(SceneStore* store, std::string name, std::i
     : store_(store), name_(std::move(name)), bytes_(bytes) {}
 
 SceneStore::Reservation::Reservation(Reservation&& other) noexcept
-    : store_(std::exchange(other.store_, nullptr)), name_(std::move(other.name_)),
+    : store_(std::exchange(other.store_, nullptr)),
+      name_(std::move(other.name_)),
       bytes_(other.bytes_) {}
 
 SceneStore::Reservation::~Reservation() {
@@ -23,8 +24,7 @@ MaybeError SceneStore::Reservation::Commit(std::shared_ptr<const PointCloud> clo
 
 SceneStore::SceneStore(SceneStoreLimits limits) : limits_(limits) {}
 
-Result<SceneStore::Reservation> SceneStore::Reserve(const std::string& name,
-                                                    std::int64_t bytes) {
+Result<SceneStore::Reservation> SceneStore::Reserve(const std::string& name, std::int64_t bytes) {
   std::lock_guard lock(mu_);
   if (uploading_.contains(name)) {
     return Error{ErrorCode::kFailedPrecondition, "header.scene_name",
@@ -63,8 +63,8 @@ MaybeError SceneStore::CommitReserved(const std::string& name, std::int64_t rese
   const std::int64_t freed = existing == scenes_.end() ? 0 : existing->second.bytes;
   if (stored_bytes_ - freed + reserved_bytes_ + bytes > limits_.max_total_bytes) {
     return Error{ErrorCode::kResourceExhausted, "scene_store",
-                 "scene store full: the parsed scene needs " + std::to_string(bytes) +
-                     " bytes, " + std::to_string(stored_bytes_ + reserved_bytes_) + " of " +
+                 "scene store full: the parsed scene needs " + std::to_string(bytes) + " bytes, " +
+                     std::to_string(stored_bytes_ + reserved_bytes_) + " of " +
                      std::to_string(limits_.max_total_bytes) + " in use"};
   }
   stored_bytes_ += bytes - freed;
@@ -92,10 +92,9 @@ std::int64_t SceneStore::used_bytes() const {
 }
 
 std::int64_t SceneStore::FootprintBytes(const PointCloud& cloud) {
-  return static_cast<std::int64_t>(cloud.points.size() * sizeof(Eigen::Vector3f) +
-                                   cloud.colors.size() * sizeof(Rgb) +
-                                   cloud.normals.size() * sizeof(Eigen::Vector3f) +
-                                   cloud.frame_id.size());
+  return static_cast<std::int64_t>(
+      cloud.points.size() * sizeof(Eigen::Vector3f) + cloud.colors.size() * sizeof(Rgb) +
+      cloud.normals.size() * sizeof(Eigen::Vector3f) + cloud.frame_id.size());
 }
 
 }  // namespace graspd::server

@@ -10,8 +10,24 @@ namespace {
 
 MaybeError AtLeast(std::int64_t value, std::int64_t min, const char* key) {
   if (value < min) {
-    return InvalidArgument(key, "must be at least " + std::to_string(min) + " (got " +
-                                    std::to_string(value) + ")");
+    return InvalidArgument(
+        key, "must be at least " + std::to_string(min) + " (got " + std::to_string(value) + ")");
+  }
+  return std::nullopt;
+}
+
+// host:port with a port in 0..65535 (gRPC would silently wrap a larger one);
+// "unix:" addresses pass through.
+MaybeError ValidateListenAddress(const std::string& address) {
+  if (address.starts_with("unix:")) return std::nullopt;
+  const std::size_t colon = address.rfind(':');
+  const std::string port = colon == std::string::npos ? "" : address.substr(colon + 1);
+  const bool digits =
+      !port.empty() && port.size() <= 5 &&
+      std::all_of(port.begin(), port.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (colon == 0 || !digits || std::stoi(port) > 65535) {
+    return InvalidArgument("listen_address",
+                           "expected host:port with a port in 0..65535, got '" + address + "'");
   }
   return std::nullopt;
 }
@@ -23,12 +39,10 @@ int EffectiveWorkerThreads(const ServerConfig& config) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-const char* LogFormatName(LogFormat format) {
-  return format == LogFormat::kJson ? "json" : "text";
-}
+const char* LogFormatName(LogFormat format) { return format == LogFormat::kJson ? "json" : "text"; }
 
 MaybeError ValidateServerConfig(const ServerConfig& c) {
-  if (c.listen_address.empty()) return InvalidArgument("listen_address", "must not be empty");
+  if (auto e = ValidateListenAddress(c.listen_address)) return e;
   const std::array<std::pair<std::int64_t, std::pair<std::int64_t, const char*>>, 11> bounds = {{
       {c.worker_threads, {0, "worker_threads"}},
       {c.queue_capacity, {1, "queue_capacity"}},

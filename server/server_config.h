@@ -15,9 +15,9 @@ namespace graspd::server {
 enum class LogFormat { kText, kJson };
 
 struct SceneStoreLimits {
-  std::int64_t max_scenes = 64;                      // stored + uploading
-  std::int64_t max_total_bytes = 1024LL << 20;       // all scenes together (1 GiB)
-  std::int64_t max_scene_bytes = 256LL << 20;        // one upload's declared size (256 MiB)
+  std::int64_t max_scenes = 64;                 // stored + uploading
+  std::int64_t max_total_bytes = 1024LL << 20;  // all scenes together (1 GiB)
+  std::int64_t max_scene_bytes = 256LL << 20;   // one upload's declared size (256 MiB)
 };
 
 struct ServerConfig {
@@ -32,7 +32,7 @@ struct ServerConfig {
   SceneStoreLimits scene_store;
   std::int64_t upload_chunk_max_bytes = 1LL << 20;  // per UploadScene chunk (1 MiB)
   LogFormat log_format = LogFormat::kText;
-  std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
+  std::string log_level = "info";          // trace, debug, info, warn, error, critical, off
   std::uint32_t default_max_grasps = 16;   // PlanLimits.max_grasps == 0
   std::uint32_t default_max_objects = 64;  // PlanLimits.max_objects == 0
   Gripper default_gripper;                 // members a request leaves at 0

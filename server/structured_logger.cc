@@ -1,9 +1,9 @@
 #include "server/structured_logger.h"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/logger.h>
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
+#include <nlohmann/json.hpp>
 
 namespace graspd::server {
 namespace {
@@ -29,8 +29,9 @@ std::string TextValue(const LogField& field) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, std::string>) {
           const bool bare = !v.empty() && v.find_first_of(" \"=\t\n\r\\") == std::string::npos;
-          return bare ? v : nlohmann::json(v).dump(-1, ' ', false,
-                                                   nlohmann::json::error_handler_t::replace);
+          return bare ? v
+                      : nlohmann::json(v).dump(-1, ' ', false,
+                                               nlohmann::json::error_handler_t::replace);
         } else if constexpr (std::is_same_v<T, bool>) {
           return v ? "true" : "false";
         } else {

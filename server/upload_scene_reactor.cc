@@ -24,7 +24,9 @@ MaybeError ValidateSceneName(const std::string& name) {
 UploadSceneReactor::UploadSceneReactor(ServiceContext& service,
                                        grpc::CallbackServerContext* context,
                                        v1::UploadSceneResponse* response)
-    : service_(service), context_(context), response_(response),
+    : service_(service),
+      context_(context),
+      response_(response),
       log_(service.logger, "/graspd.v1.GraspPlanningService/UploadScene", RequestIdFor(*context),
            context->peer()) {
   context_->AddTrailingMetadata(kRequestIdKey, log_.request_id());
@@ -60,9 +62,9 @@ MaybeError UploadSceneReactor::Consume(v1::UploadSceneRequest& message) {
   }
   const std::uint64_t declared = header_->total_size_bytes();
   if (bytes_.size() + chunk.size() > declared) {
-    return InvalidArgument("chunk", "received " + std::to_string(bytes_.size() + chunk.size()) +
-                                        " bytes, more than header.total_size_bytes = " +
-                                        std::to_string(declared));
+    return InvalidArgument(
+        "chunk", "received " + std::to_string(bytes_.size() + chunk.size()) +
+                     " bytes, more than header.total_size_bytes = " + std::to_string(declared));
   }
   bytes_.append(chunk);
   return std::nullopt;
@@ -80,8 +82,7 @@ MaybeError UploadSceneReactor::BeginUpload(const v1::UploadSceneHeader& header) 
                  std::to_string(declared) + " bytes exceed the " + std::to_string(max_bytes) +
                      "-byte scene limit"};
   }
-  Result<CloudFileFormat> format =
-      ResolveCloudFileFormat(header_->format(), "", "header.format");
+  Result<CloudFileFormat> format = ResolveCloudFileFormat(header_->format(), "", "header.format");
   if (!format.ok()) return format.error();
   Result<SceneStore::Reservation> reservation =
       service_.scenes.Reserve(header_->scene_name(), static_cast<std::int64_t>(declared));
@@ -102,22 +103,23 @@ void UploadSceneReactor::EndOfStream() {
     return;
   }
   if (bytes_.size() != header_->total_size_bytes()) {
-    Reply(ToGrpcStatus(InvalidArgument(
-        "chunk", "upload ended after " + std::to_string(bytes_.size()) + " of " +
-                     std::to_string(header_->total_size_bytes()) +
-                     " declared bytes; nothing was stored")));
+    Reply(ToGrpcStatus(InvalidArgument("chunk", "upload ended after " +
+                                                    std::to_string(bytes_.size()) + " of " +
+                                                    std::to_string(header_->total_size_bytes()) +
+                                                    " declared bytes; nothing was stored")));
     return;
   }
   // Parsing is CPU work: it goes through the same admission control as planning.
   if (!service_.pool.TrySubmit([this] { ParseAndCommit(); })) {
-    Reply(grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
-                       "planning queue full (capacity " +
-                           std::to_string(service_.pool.queue_capacity()) + ")"));
+    Reply(grpc::Status(
+        grpc::StatusCode::RESOURCE_EXHAUSTED,
+        "planning queue full (capacity " + std::to_string(service_.pool.queue_capacity()) + ")"));
   }
 }
 
 void UploadSceneReactor::ParseAndCommit() {
-  Result<CloudFileFormat> format = ResolveCloudFileFormat(header_->format(), bytes_, "header.format");
+  Result<CloudFileFormat> format =
+      ResolveCloudFileFormat(header_->format(), bytes_, "header.format");
   if (!format.ok()) return Reply(ToGrpcStatus(format.error()));
   Result<PointCloud> cloud = ReadCloudFile(bytes_, *format, "chunk");
   if (!cloud.ok()) return Reply(ToGrpcStatus(cloud.error()));

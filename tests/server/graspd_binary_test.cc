@@ -31,10 +31,11 @@ TEST(GraspdBinaryTest, ServesThenExitsZeroOnSigterm) {
   posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_path.c_str(),
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const char* argv[] = {GRASPD_BINARY,          "--listen-address", "127.0.0.1:0",
-                        "--worker-threads",     "1",                "--log-format",
-                        "json",                 "--drain-timeout-ms", "500",
-                        nullptr};
+  const char* argv[] = {GRASPD_BINARY, "--listen-address",
+                        "127.0.0.1:0", "--worker-threads",
+                        "1",           "--log-format",
+                        "json",        "--drain-timeout-ms",
+                        "500",         nullptr};
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, GRASPD_BINARY, &actions, nullptr, const_cast<char**>(argv), environ),
             0);
@@ -46,8 +47,8 @@ TEST(GraspdBinaryTest, ServesThenExitsZeroOnSigterm) {
   ASSERT_NE(fgets(line, sizeof line, out), nullptr) << "graspd printed nothing";
   int port = 0;
   ASSERT_EQ(std::sscanf(line, "graspd listening on port %d", &port), 1) << line;
-  auto channel = grpc::CreateChannel("127.0.0.1:" + std::to_string(port),
-                                     grpc::InsecureChannelCredentials());
+  auto channel =
+      grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials());
   EXPECT_EQ(CheckHealth(channel, "graspd.v1.GraspPlanningService"), 1);
 
   ASSERT_EQ(kill(pid, SIGTERM), 0);

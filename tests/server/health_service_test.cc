@@ -34,5 +34,15 @@ TEST(HealthServiceTest, ShutdownIsIdempotentAndJoinsWorkers) {
   EXPECT_EQ(server.server().pool().running(), 0u);
 }
 
+TEST(HealthServiceTest, UnbindableAddressIsAnErrorNotACrash) {
+  ServerConfig config = TestConfig();
+  config.listen_address = "192.0.2.1:0";  // TEST-NET-1: no local interface has it
+  GraspdServer server(config, std::make_shared<StructuredLogger>(LogFormat::kText, "off"));
+  Result<int> port = server.Start();
+  ASSERT_FALSE(port.ok());
+  EXPECT_EQ(port.error().field, "listen_address");
+  server.Shutdown();
+}
+
 }  // namespace
 }  // namespace graspd::server::testing

@@ -104,7 +104,8 @@ TEST(PlanGraspsLimitsTest, DeadlineExceededStopsTheWorker) {
 
   const ServiceCounters& counters = server.server().counters();
   ASSERT_TRUE(WaitFor([&] { return counters.plans_stopped.load() == 1; }))
-      << "started " << counters.plans_started.load() << ", log:\n" << server.log_text();
+      << "started " << counters.plans_started.load() << ", log:\n"
+      << server.log_text();
   EXPECT_TRUE(server.server().pool().WaitIdle(2s));
   EXPECT_EQ(counters.plans_started.load(), 1u);
   EXPECT_EQ(counters.stages_run.load(), 0u);  // not one stage ran after the deadline

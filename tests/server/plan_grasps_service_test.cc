@@ -172,7 +172,8 @@ const InvalidCase kInvalidCases[] = {
        r.mutable_gravity()->set_z(std::numeric_limits<double>::infinity());
      },
      grpc::StatusCode::INVALID_ARGUMENT, "gravity.z: must be finite"},
-    {"NanWorkspace", [](v1::PlanGraspsRequest& r) { r.mutable_workspace()->mutable_min_m()->set_x(kNaN); },
+    {"NanWorkspace",
+     [](v1::PlanGraspsRequest& r) { r.mutable_workspace()->mutable_min_m()->set_x(kNaN); },
      grpc::StatusCode::INVALID_ARGUMENT, "workspace.min_m.x: must be finite"},
     {"WorkspaceMinAboveMax",
      [](v1::PlanGraspsRequest& r) {
@@ -180,18 +181,19 @@ const InvalidCase kInvalidCases[] = {
        r.mutable_workspace()->mutable_max_m()->set_z(1.0);
      },
      grpc::StatusCode::INVALID_ARGUMENT, "workspace.min_m.z: greater than max_m.z"},
-    {"UnknownPlanner", [](v1::PlanGraspsRequest& r) { r.set_planner(static_cast<v1::Planner>(99)); },
+    {"UnknownPlanner",
+     [](v1::PlanGraspsRequest& r) { r.set_planner(static_cast<v1::Planner>(99)); },
      grpc::StatusCode::INVALID_ARGUMENT, "planner: unknown value 99"},
     {"NegativeGripperOpening",
      [](v1::PlanGraspsRequest& r) { r.mutable_gripper()->set_max_opening_m(-0.05); },
      grpc::StatusCode::INVALID_ARGUMENT, "gripper.max_opening_m: must be positive"},
-    {"NanGripperOpening", [](v1::PlanGraspsRequest& r) { r.mutable_gripper()->set_max_opening_m(kNaN); },
+    {"NanGripperOpening",
+     [](v1::PlanGraspsRequest& r) { r.mutable_gripper()->set_max_opening_m(kNaN); },
      grpc::StatusCode::INVALID_ARGUMENT, "gripper.max_opening_m: "},
     {"NegativeSegmentationVoxel",
      [](v1::PlanGraspsRequest& r) { r.mutable_segmentation()->set_voxel_size_m(-1); },
      grpc::StatusCode::INVALID_ARGUMENT, "segmentation.voxel_size_m: "},
-    {"TargetClassName",
-     [](v1::PlanGraspsRequest& r) { r.mutable_target()->set_class_name("cup"); },
+    {"TargetClassName", [](v1::PlanGraspsRequest& r) { r.mutable_target()->set_class_name("cup"); },
      grpc::StatusCode::FAILED_PRECONDITION, "target.class_name: no detector configured"},
     {"AntipodalPlanner", [](v1::PlanGraspsRequest& r) { r.set_planner(v1::PLANNER_ANTIPODAL); },
      grpc::StatusCode::UNIMPLEMENTED, "planner: PLANNER_ANTIPODAL"},
@@ -203,16 +205,18 @@ const InvalidCase kInvalidCases[] = {
      grpc::StatusCode::NOT_FOUND, "scene_name: no uploaded scene named 'never-uploaded'"},
     {"CorruptPcd",
      [](v1::PlanGraspsRequest& r) {
-       r.mutable_cloud_file()->set_data("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4\n"
-                                        "TYPE F F F\nCOUNT 1 1 1\nWIDTH 99999\nHEIGHT 1\n"
-                                        "POINTS 99999\nDATA binary\n\x01\x02\x03");
+       r.mutable_cloud_file()->set_data(
+           "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4\n"
+           "TYPE F F F\nCOUNT 1 1 1\nWIDTH 99999\nHEIGHT 1\n"
+           "POINTS 99999\nDATA binary\n\x01\x02\x03");
      },
      grpc::StatusCode::INVALID_ARGUMENT, "cloud_file.data"},
     {"CorruptPly",
      [](v1::PlanGraspsRequest& r) {
        r.mutable_cloud_file()->set_format(v1::CLOUD_FILE_FORMAT_PLY);
-       r.mutable_cloud_file()->set_data("ply\nformat binary_little_endian 1.0\n"
-                                        "element vertex 1000000\nproperty float x\nend_header\n");
+       r.mutable_cloud_file()->set_data(
+           "ply\nformat binary_little_endian 1.0\n"
+           "element vertex 1000000\nproperty float x\nend_header\n");
      },
      grpc::StatusCode::INVALID_ARGUMENT, "cloud_file.data"},
 };

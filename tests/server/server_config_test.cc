@@ -149,6 +149,13 @@ TEST(ServerConfigTest, ValidationNamesTheKey) {
   ASSERT_TRUE(ValidateServerConfig(c).has_value());
   EXPECT_EQ(ValidateServerConfig(c)->field, "scene_store.max_scene_bytes");
   c = {};
+  c.listen_address = "127.0.0.1:99999";
+  EXPECT_EQ(ValidateServerConfig(c)->field, "listen_address");
+  c.listen_address = "localhost";
+  EXPECT_EQ(ValidateServerConfig(c)->field, "listen_address");
+  c.listen_address = "[::]:0";
+  EXPECT_FALSE(ValidateServerConfig(c).has_value());
+  c = {};
   c.log_level = "loud";
   EXPECT_EQ(ValidateServerConfig(c)->field, "log.level");
   c = {};

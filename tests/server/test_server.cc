@@ -33,9 +33,7 @@ TestServer::TestServer(ServerConfig config, ServiceHooks hooks) {
 
 TestServer::~TestServer() { server_->Shutdown(); }
 
-std::string TestServer::address() const {
-  return "127.0.0.1:" + std::to_string(server_->port());
-}
+std::string TestServer::address() const { return "127.0.0.1:" + std::to_string(server_->port()); }
 
 int CheckHealth(const std::shared_ptr<grpc::Channel>& channel, const std::string& service) {
   // HealthCheckRequest { string service = 1; }
@@ -54,13 +52,14 @@ int CheckHealth(const std::shared_ptr<grpc::Channel>& channel, const std::string
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(5));
   std::promise<grpc::Status> done;
-  stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
-                 &response, [&done](grpc::Status s) { done.set_value(std::move(s)); });
+  stub.UnaryCall(&context, "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request, &response,
+                 [&done](grpc::Status s) { done.set_value(std::move(s)); });
   if (!done.get_future().get().ok()) return -1;
   std::vector<grpc::Slice> slices;
   if (!response.Dump(&slices).ok()) return -1;
   std::string bytes;
-  for (const grpc::Slice& s : slices) bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
+  for (const grpc::Slice& s : slices)
+    bytes.append(reinterpret_cast<const char*>(s.begin()), s.size());
   // HealthCheckResponse { ServingStatus status = 1; }; absent = UNKNOWN (0).
   google::protobuf::io::CodedInputStream in(reinterpret_cast<const std::uint8_t*>(bytes.data()),
                                             static_cast<int>(bytes.size()));

@@ -159,7 +159,8 @@ TEST_F(UploadSceneServiceTest, CorruptPcdIsInvalidArgumentAndServerStaysHealthy)
   const std::string corrupt = bytes_.substr(0, 400);
   const v1::UploadSceneHeader header = Header("corrupt", corrupt.size());
   UploadOutcome up = Upload(server_.stub(), &header, corrupt);
-  EXPECT_EQ(up.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << up.status.error_message();
+  EXPECT_EQ(up.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT)
+      << up.status.error_message();
   v1::PlanGraspsResponse response;
   EXPECT_EQ(PlanOnScene(server_.stub(), "corrupt", &response).error_code(),
             grpc::StatusCode::NOT_FOUND);
