@@ -35,6 +35,16 @@ TEST(LzfTest, RoundTripsAssortedInputs) {
   for (const std::string& in : inputs) EXPECT_EQ(RoundTrip(in), in) << in.size();
 }
 
+TEST(LzfTest, RoundTripsShortPeriodsThroughOverlappingReferences) {
+  std::mt19937 rng(5);
+  for (std::size_t period = 1; period <= 40; ++period) {
+    std::string in;
+    for (std::size_t i = 0; i < 3000; ++i) in.push_back(static_cast<char>('a' + i % period));
+    for (int i = 0; i < 50; ++i) in.push_back(static_cast<char>(rng()));
+    EXPECT_EQ(RoundTrip(in), in) << "period " << period;
+  }
+}
+
 TEST(LzfTest, CompressesRepetitiveDataAndBoundsIncompressibleGrowth) {
   // Runs of at most 264 bytes, 3 bytes each.
   EXPECT_LT(LzfCompress(std::string(100'000, '\0')).size(), 1200u);
