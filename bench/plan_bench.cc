@@ -149,12 +149,27 @@ void BM_PclTextbook(benchmark::State& state, const Scene* scene) {
   state.counters["clusters"] = static_cast<double>(objects);
 }
 
+// Decoding cost of the input itself (binary_compressed / ascii PCD).
+void BM_ReadPcd(benchmark::State& state, const Scene* scene) {
+  auto bytes = ReadFileToString((DataDir() / scene->path).string());
+  if (!bytes.ok()) {
+    state.SkipWithError(bytes.error().ToString().c_str());
+    return;
+  }
+  for (auto _ : state) {
+    auto cloud = ReadPcd(*bytes);
+    benchmark::DoNotOptimize(cloud);
+  }
+}
+
 int RegisterAll() {
   for (const Scene& s : kScenes) {
     benchmark::RegisterBenchmark((std::string("GraspdPlan/") + s.name).c_str(), BM_GraspdPlan, &s)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("PclTextbook/") + s.name).c_str(), BM_PclTextbook,
                                  &s)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((std::string("ReadPcd/") + s.name).c_str(), BM_ReadPcd, &s)
         ->Unit(benchmark::kMillisecond);
   }
   return 0;

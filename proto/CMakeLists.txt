@@ -1,4 +1,5 @@
-# graspd_proto: the generated C++ for graspd.v1 plus gRPC's health service.
+# graspd_proto: the generated C++ for graspd.v1. Health comes from gRPC's own
+# default health service (server) and a generic stub (client), not generated here.
 # Only server/ and client/ link it; core/ never sees protobuf.
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)

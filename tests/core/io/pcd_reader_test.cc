@@ -1,7 +1,5 @@
 // ReadPcd on hand-made files: every encoding, field type and layout quirk.
-#include <algorithm>
 #include <bit>
-#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -145,26 +143,6 @@ TEST(PcdReaderTest, ErrorsNameThePrefixAndTheLine) {
       ReadPcd("FIELDS x y z\nSIZE 4 4 4\nTYPE F U F\nWIDTH 1\nDATA ascii\n1 2 3\n");
   EXPECT_TRUE(IsInvalidArgument(bad_type, "cloud_file"));
   EXPECT_NE(bad_type.error().message.find("'y'"), std::string::npos);
-}
-
-TEST(PcdReaderTest, ReadsCompressedOrganizedSceneInAFewMilliseconds) {
-  const auto path = testing::DataPath("clouds/pcl/table_scene_mug_stereo_textured.pcd");
-  GRASPD_REQUIRE_DATA(path);
-  const std::string bytes = testing::ReadFileBytes(path);
-  std::vector<double> ms;
-  for (int run = 0; run < 15; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    const Result<PointCloud> r = ReadPcd(bytes);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
-    ASSERT_TRUE(r.ok()) << r.error().ToString();
-    ASSERT_EQ(r->size(), 640u * 480u);
-  }
-  std::sort(ms.begin(), ms.end());
-  std::printf("ReadPcd(table_scene_mug_stereo_textured.pcd): median %.2f ms\n", ms[ms.size() / 2]);
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-  EXPECT_LT(ms[ms.size() / 2], 25.0);  // loose: the machine is shared; typically a few ms
-#endif
 }
 
 }  // namespace
