@@ -1,4 +1,5 @@
 // graspd: the grasp-planning gRPC server. `graspd --help` lists every setting.
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 
@@ -14,6 +15,14 @@ int main(int argc, char** argv) {
     std::fprintf(cli.exit_code == 0 ? stdout : stderr, "%s\n", cli.message.c_str());
     return cli.exit_code;
   }
+
+  // Every plan allocates a few frame-sized buffers (a 640x480 cloud is ~5 MB).
+  // glibc would hand those straight back to the kernel (mmap / trim), and the
+  // next request pays first-touch page faults on all of it: measured at 2-4x
+  // the planning time on these VMs. Keep freed blocks in the heap instead; the
+  // retained amount is bounded by the peak working set of the worker pool.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
 
   // Block the stop signals before any thread starts so that every thread
   // inherits the mask and only sigwait below receives them.
