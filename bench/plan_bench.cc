@@ -166,8 +166,7 @@ int RegisterAll() {
   for (const Scene& s : kScenes) {
     benchmark::RegisterBenchmark((std::string("GraspdPlan/") + s.name).c_str(), BM_GraspdPlan, &s)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("PclTextbook/") + s.name).c_str(), BM_PclTextbook,
-                                 &s)
+    benchmark::RegisterBenchmark((std::string("PclTextbook/") + s.name).c_str(), BM_PclTextbook, &s)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark((std::string("ReadPcd/") + s.name).c_str(), BM_ReadPcd, &s)
         ->Unit(benchmark::kMillisecond);

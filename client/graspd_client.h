@@ -16,6 +16,7 @@
 #include <grpcpp/support/status.h>
 
 #include "graspd/v1/grasp_planning_service.grpc.pb.h"
+#include "proto/status_code_name.h"
 
 namespace graspd::client {
 
@@ -72,8 +73,7 @@ class GraspdClient {
   std::unique_ptr<graspd::v1::GraspPlanningService::Stub> stub_;
 };
 
-// "OK", "INVALID_ARGUMENT", ... (the canonical gRPC code names).
-const char* StatusCodeName(grpc::StatusCode code);
+using graspd::StatusCodeName;  // proto/status_code_name.h
 // "<CODE_NAME>: <message>".
 std::string FormatStatus(const grpc::Status& status);
 

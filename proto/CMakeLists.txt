@@ -29,6 +29,7 @@ foreach(proto ${GRASPD_PROTOS})
   list(APPEND GEN_SRCS ${GEN_DIR}/${base}.pb.cc ${GEN_DIR}/${base}.grpc.pb.cc)
 endforeach()
 
-add_library(graspd_proto STATIC ${GEN_SRCS})
+add_library(graspd_proto STATIC ${GEN_SRCS} status_code_name.cc)
 target_include_directories(graspd_proto SYSTEM PUBLIC ${GEN_DIR})
+target_include_directories(graspd_proto PUBLIC ${GRASPD_ROOT})
 target_link_libraries(graspd_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)

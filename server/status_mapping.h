@@ -5,15 +5,11 @@
 #include <grpcpp/support/status.h>
 
 #include "core/common/result.h"
+#include "proto/status_code_name.h"
 
 namespace graspd::server {
 
 grpc::StatusCode ToGrpcCode(ErrorCode code);
 grpc::Status ToGrpcStatus(const Error& error);
 
-}  // namespace graspd::server
-
-namespace graspd::server {
-// "OK", "INVALID_ARGUMENT", ... as gRPC spells the code.
-const char* StatusCodeName(grpc::StatusCode code);
 }  // namespace graspd::server

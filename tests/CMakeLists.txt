@@ -19,3 +19,5 @@ target_compile_definitions(graspd_pcl_oracle INTERFACE ${PCL_DEFINITIONS})
 add_subdirectory(core)
 add_subdirectory(server)
 add_subdirectory(client)
+
+add_test(NAME clang_format_check COMMAND bash ${GRASPD_ROOT}/scripts/check_format.sh)
