@@ -1,0 +1,9 @@
+# Grasp and contact maps from a demonstration (DESIGN.md §1 E): per-frame
+# fingertip and part-to-part radius searches over kd-trees built once per part.
+graspd_library(graspd_core_demonstration
+  SOURCES
+    contact_map.cc
+    demonstration_analyzer.cc
+    demonstration_validation.cc
+    part_contact.cc
+  PUBLIC_DEPS graspd_core_common graspd_core_mesh)

@@ -1,0 +1,12 @@
+# Triangle meshes (OBJ, PLY, STL), surface sampling and a static kd-tree.
+# The PLY reader reuses core/io's PLY header parser and body sources.
+graspd_library(graspd_core_mesh
+  SOURCES
+    obj_reader.cc
+    ply_mesh_reader.cc
+    point_kd_tree.cc
+    stl_reader.cc
+    surface_sampler.cc
+    triangle_mesh.cc
+  PUBLIC_DEPS graspd_core_common
+  PRIVATE_DEPS graspd_core_io)
