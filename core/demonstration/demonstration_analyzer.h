@@ -7,10 +7,12 @@
 // order). Per frame and seen part:
 //  - grasp: each fingertip is brought into P (p_PF = X_CP^-1 p_CF); the model
 //    points within grasp_radius_m of it get +1 (or, with weight_by_distance,
-//    1 - d / r_g, falling linearly from 1 at d = 0 to 0 at d = r_g);
+//    1 - d / r_g, falling linearly from 1 at d = 0 to 0 at d = r_g); a point
+//    near several fingertips in one frame is incremented once, by its largest
+//    weight;
 //  - contact: for each pair of parts seen in the same frame, the points of A
 //    within contact_radius_m of some point of B get +1 in A's contact map, and
-//    likewise for B (never weighted).
+//    likewise for B (never weighted; once per frame however many parts touch).
 // A part not seen in a frame gets nothing that frame (neither grasp nor contact).
 // Errors are INVALID_ARGUMENT naming the field; a rejected frame changes
 // nothing. Not thread-safe: one analyzer per demonstration, used by one thread

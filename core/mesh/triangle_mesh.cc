@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include <Eigen/Geometry>
+
 #include "core/mesh/mesh_readers.h"
 
 namespace graspd {
