@@ -41,14 +41,18 @@ struct BvhJoint {
 struct BvhMotion {
   std::vector<BvhJoint> joints;  // file order: every parent before its children
   double frame_time_s = 0;
-  std::size_t num_frames = 0;
+  std::size_t num_frames = 0;          // rows read: declared_frames, or one more (see ReadBvh)
+  std::size_t declared_frames = 0;     // the Frames header
   std::size_t channels_per_frame = 0;  // sum of joints[i].channels.size()
   std::vector<double> values;          // num_frames x channels_per_frame, row-major
 };
 
 // Parses HIERARCHY (one or more ROOTs, JOINT, End Site, OFFSET, CHANNELS) and
-// MOTION (Frames, Frame Time, then exactly Frames rows of numbers). Rows may
-// be split or joined across lines; the total count must be Frames x channels.
+// MOTION (Frames, Frame Time, then Frames rows of numbers). Rows may be split
+// or joined across lines; the total count must be Frames x channels, or one
+// whole row more: the Leap Motion files write Frames + 1 rows, the first all
+// zeros (a rest pose); that row is kept (num_frames = Frames + 1) and callers
+// that want only recorded frames skip it.
 // INVALID_ARGUMENT naming "<field_prefix>" with "line N: ..." in the message
 // for truncation, unbalanced braces, an unknown channel name, a CHANNELS count
 // that does not match the names, a non-numeric or non-finite value, a
