@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "core/demonstration/part_contact.h"
+#include "core/mesh/surface_sampler.h"
 #include "tests/core/demonstration/demonstration_test_util.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
@@ -79,6 +81,37 @@ TEST(PartContactTest, FarApartFindsNothing) {
   FindContacts(tree, tree, X_AB, 0.005f, near_a, near_b);
   EXPECT_EQ(std::count(near_a.begin(), near_a.end(), 1), 0);
   EXPECT_EQ(std::count(near_b.begin(), near_b.end(), 1), 0);
+}
+
+// The airplane's wheel against the fuselage in the assembled pose (the STLs
+// share the model frame) and slid 2 mm along x, as the benchmark does.
+TEST(PartContactTest, AirplaneWheelOnFuselageEqualsBruteForce) {
+  const auto dir = testing::DataPath("meshes/airplane_assembly/mini_fixedwing_02");
+  GRASPD_REQUIRE_DATA(dir);
+  std::vector<Eigen::Vector3f> clouds[2];
+  const char* names[2] = {"fuselage.stl", "wheel_left.stl"};
+  for (int k = 0; k < 2; ++k) {
+    Result<TriangleMesh> mesh =
+        ReadMesh(testing::ReadFileBytes(dir / names[k]), MeshFormat::kStl, names[k]);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().ToString();
+    SurfaceSamplingOptions options;
+    options.num_points = 3000;
+    options.seed = 5;
+    Result<SurfaceSamples> samples = SampleSurface(*mesh, options);
+    ASSERT_TRUE(samples.ok());
+    clouds[k] = samples->points;
+  }
+  const PointKdTree fuselage(clouds[0]), wheel(clouds[1]);
+  for (double slide : {0.0, 0.002}) {
+    Pose X_FW = Pose::Identity();
+    X_FW.translation().x() = slide;
+    std::vector<std::uint8_t> fast_f, fast_w, slow_f, slow_w;
+    FindContacts(fuselage, wheel, X_FW, 0.005f, fast_f, fast_w);
+    BruteForce(clouds[0], clouds[1], X_FW, 0.005f, slow_f, slow_w);
+    EXPECT_EQ(fast_f, slow_f);
+    EXPECT_EQ(fast_w, slow_w);
+    EXPECT_GT(std::count(fast_w.begin(), fast_w.end(), 1), 0) << "the wheel touches its strut";
+  }
 }
 
 }  // namespace
