@@ -9,7 +9,8 @@ set(GRASPD_PROTOS
   graspd/v1/geometry.proto
   graspd/v1/sensor.proto
   graspd/v1/grasp.proto
-  graspd/v1/grasp_planning_service.proto)
+  graspd/v1/grasp_planning_service.proto
+  graspd/v1/demonstration_service.proto)
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${GEN_DIR})
 

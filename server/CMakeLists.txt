@@ -40,7 +40,10 @@ graspd_library(graspd_server_lib
           grasp_planning_service.cc graspd_server.cc
   PUBLIC_DEPS graspd_server_conversion graspd_server_pool graspd_server_scene_store
               graspd_server_logging graspd_server_config graspd_proto gRPC::grpc++
-              gRPC::grpc++_reflection)
+              gRPC::grpc++_reflection graspd_server_demonstration)
+
+# DemonstrationService (pipeline E).
+add_subdirectory(demonstration)
 
 add_executable(graspd main.cc)
 target_link_libraries(graspd PRIVATE graspd_server_lib)

@@ -5,6 +5,7 @@
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/health_check_service_interface.h>
 
+#include "server/demonstration/demonstration_service.h"
 #include "server/grasp_planning_service.h"
 
 namespace graspd::server {
@@ -18,6 +19,7 @@ GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger
   scenes_ = std::make_unique<SceneStore>(config_.scene_store);
   context_.reset(new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}});
   service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
+  demonstration_service_ = std::make_unique<DemonstrationServiceImpl>(*context_);
 }
 
 GraspdServer::~GraspdServer() { Shutdown(); }
@@ -30,6 +32,7 @@ Result<int> GraspdServer::Start() {
   grpc::ServerBuilder builder;
   builder.AddListeningPort(config_.listen_address, grpc::InsecureServerCredentials(), &port_);
   builder.RegisterService(service_.get());
+  builder.RegisterService(demonstration_service_.get());
   builder.SetMaxReceiveMessageSize(static_cast<int>(config_.max_message_bytes));
   builder.SetMaxSendMessageSize(static_cast<int>(config_.max_message_bytes));
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, config_.keepalive_time_ms);
@@ -42,6 +45,7 @@ Result<int> GraspdServer::Start() {
     return InvalidArgument("listen_address", "cannot listen on '" + config_.listen_address + "'");
   }
   server_->GetHealthCheckService()->SetServingStatus(kPlanningServiceName, true);
+  server_->GetHealthCheckService()->SetServingStatus(kDemonstrationServiceName, true);
   logger_->Log(LogSeverity::kInfo, "started",
                {{"listen_address", config_.listen_address},
                 {"port", std::int64_t{port_}},

@@ -1,8 +1,8 @@
 #pragma once
-// The whole graspd server in one object: GraspPlanningService, grpc.health.v1
-// (overall "" and "graspd.v1.GraspPlanningService") and server reflection, with
-// the configured message-size and keepalive limits, the planning pool and the
-// scene store. Tests start one in-process on "127.0.0.1:0".
+// The whole graspd server in one object: GraspPlanningService,
+// DemonstrationService, grpc.health.v1 (overall "" and each service) and
+// server reflection, with the configured message-size and keepalive limits,
+// the planning pool and the scene store. Tests start one in-process on "127.0.0.1:0".
 // Start once; Shutdown is idempotent and thread-safe with respect to calls.
 
 #include <memory>
@@ -22,6 +22,7 @@ namespace graspd::server {
 inline constexpr char kPlanningServiceName[] = "graspd.v1.GraspPlanningService";
 
 class GraspPlanningServiceImpl;
+class DemonstrationServiceImpl;
 
 class GraspdServer {
  public:
@@ -59,6 +60,7 @@ class GraspdServer {
   std::unique_ptr<SceneStore> scenes_;
   std::unique_ptr<ServiceContext> context_;
   std::unique_ptr<GraspPlanningServiceImpl> service_;
+  std::unique_ptr<DemonstrationServiceImpl> demonstration_service_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
   std::mutex mu_;

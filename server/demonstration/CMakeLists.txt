@@ -1,0 +1,9 @@
+# server/demonstration: DemonstrationService (pipeline E) — set-up conversion,
+# the session joining markers, glove and analyzer, and the stream reactor.
+graspd_library(graspd_server_demonstration
+  SOURCES pose_conversion.cc glove_track.cc demonstration_setup.cc demonstration_session.cc
+          demonstration_response.cc analyze_demonstration_reactor.cc demonstration_service.cc
+  PUBLIC_DEPS graspd_proto graspd_core_demonstration graspd_core_markers graspd_core_mesh
+              graspd_core_io graspd_server_pool graspd_server_logging graspd_server_config
+              graspd_server_scene_store gRPC::grpc++
+  PRIVATE_DEPS graspd_server_conversion graspd_server_lib)

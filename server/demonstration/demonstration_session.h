@@ -1,0 +1,77 @@
+#pragma once
+// One demonstration in progress: joins part poses (from markers in camera
+// images, or from motion capture), the glove marker and the glove's fingertip
+// samples, and feeds the analyzer frame by frame.
+//
+// Per frame: X_CP = X_CM · X_MP for every part whose marker is seen; X_CG =
+// X_CM(glove) · X_MG when the glove marker is seen (mocap: the given X_CG, or
+// the identity); fingertips p_CF = X_CG · p_GF(t), the glove samples linearly
+// interpolated to the frame time t. A frame waits until a glove sample at or
+// after t has arrived (or Finish); frames outside the glove samples' time span
+// carry no fingertips. Frames must come in non-decreasing time order.
+// Errors are graspd::Error naming the proto field (INVALID_ARGUMENT,
+// RESOURCE_EXHAUSTED for the limits); a rejected message changes nothing.
+// Not thread-safe: one session is driven by one thread at a time.
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/demonstration/demonstration_analyzer.h"
+#include "server/demonstration/demonstration_setup.h"
+#include "server/demonstration/glove_track.h"
+
+namespace graspd::server {
+
+struct ProcessedFrame {
+  double t_s = 0;
+  std::uint64_t frames_processed = 0;        // including this one
+  bool glove_seen = false;                   // fingertips were known in this frame
+  FrameReport report;                        // per part: seen, points hit
+  std::vector<std::uint32_t> frames_seen;    // per part, so far
+  std::vector<std::uint32_t> frames_missed;  // per part, so far
+};
+
+class DemonstrationSession {
+ public:
+  static Result<DemonstrationSession> Create(SessionSetup setup, DemonstrationLimits limits);
+
+  // Marker source: decode, detect, queue. `field` prefix "frame".
+  Result<std::vector<ProcessedFrame>> AddImage(double t_s, std::string_view png_or_jpeg);
+  // Mocap source: X_CP per part (nullopt = not captured), X_CG (nullopt = identity).
+  Result<std::vector<ProcessedFrame>> AddPoses(double t_s, std::vector<std::optional<Pose>> X_CP,
+                                               std::optional<Pose> X_CG);
+  Result<std::vector<ProcessedFrame>> AddGloveSample(double t_s, std::vector<Eigen::Vector3d> p_GF);
+  // Processes every frame still waiting.
+  Result<std::vector<ProcessedFrame>> Finish();
+
+  DemonstrationResult Analysis() const { return analyzer_.Result(); }
+  const SessionSetup& setup() const { return setup_; }
+
+ private:
+  struct PendingFrame {
+    double t_s = 0;
+    std::vector<std::optional<Pose>> X_CP;
+    std::optional<Pose> X_CG;  // nullopt: the glove was not seen
+  };
+
+  DemonstrationSession(SessionSetup setup, DemonstrationLimits limits,
+                       DemonstrationAnalyzer analyzer);
+  MaybeError Queue(PendingFrame frame, const char* field);
+  Result<std::vector<ProcessedFrame>> Drain(bool finishing);
+
+  SessionSetup setup_;
+  DemonstrationLimits limits_;
+  DemonstrationAnalyzer analyzer_;
+  GloveTrack glove_;
+  std::deque<PendingFrame> pending_;
+  std::optional<double> last_frame_t_s_;
+  std::uint64_t frames_received_ = 0;
+  std::uint64_t frames_processed_ = 0;
+  std::vector<std::uint32_t> frames_seen_;
+  std::vector<std::uint32_t> frames_missed_;
+};
+
+}  // namespace graspd::server
