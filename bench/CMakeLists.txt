@@ -7,3 +7,4 @@ target_compile_definitions(plan_bench PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}"
 target_link_libraries(plan_bench PRIVATE graspd_core_planning graspd_core_io ${PCL_LIBRARIES}
                       benchmark::benchmark)
 graspd_target_warnings(plan_bench)
+include(${CMAKE_CURRENT_SOURCE_DIR}/demonstration_bench.cmake)
