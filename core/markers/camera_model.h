@@ -30,10 +30,10 @@ MaybeError ValidateCameraModel(const CameraModel& camera, const std::string& fie
 // tutorial_camera_params.yml) holding camera_matrix (3x3), distortion_coefficients
 // (1xN or Nx1) and image_width / image_height. The size keys are optional
 // (width/height stay 0 and the caller must set them, since ArucoMarkerTracker
-// needs them); camera_matrix is required. INVALID_ARGUMENT (field
-// "camera_yaml" or "camera_yaml.<key>") when the text does not parse, a
-// matrix is missing or has the wrong shape, or the model fails
-// ValidateCameraModel (size keys present only).
+// needs them); camera_matrix is required. INVALID_ARGUMENT naming
+// "camera_yaml" (text does not parse), "camera_yaml.<key>" (a key missing,
+// of the wrong shape or not a positive whole size) or "camera_yaml.<member>"
+// (the values fail ValidateCameraModel, e.g. "camera_yaml.fx_px").
 Result<CameraModel> ReadOpenCvCameraYaml(std::string_view yaml_text);
 
 }  // namespace graspd

@@ -3,6 +3,9 @@
 #include "core/markers/aruco_marker_tracker.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -127,6 +130,34 @@ TEST(ArucoMarkerTrackerTest, GridBoardWithCustomDictionaryFindsAll35) {
   }
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.5);
+}
+
+TEST(ArucoMarkerTrackerTest, ConcurrentDetectsAgree) {
+  GRASPD_REQUIRE_DATA(ArucoData("singlemarkersoriginal.jpg"));
+  auto tracker = ArucoMarkerTracker::Create(testing::TutorialCamera(), "DICT_6X6_250",
+                                            Specs(kSingleMarkerIds, 0.05));
+  ASSERT_TRUE(tracker.ok());
+  const GrayImage image = testing::ReadGray("singlemarkersoriginal.jpg");
+  const auto reference = tracker->Detect(image);
+  ASSERT_TRUE(reference.ok());
+  std::vector<std::vector<MarkerObservation>> results(2);
+  std::vector<std::thread> threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto& r : results) {
+    threads.emplace_back([&tracker, &image, &r] {
+      for (int i = 0; i < 5; ++i) r = *tracker->Detect(image);
+    });
+  }
+  for (auto& t : threads) t.join();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("10 detections at 640x480 on 2 threads: %.1f ms\n", ms);
+  for (const auto& r : results) {
+    ASSERT_EQ(Ids(r), kSingleMarkerIds);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      EXPECT_TRUE(r[i].X_CM.isApprox((*reference)[i].X_CM, 1e-12));
+    }
+  }
 }
 
 TEST(ArucoMarkerTrackerTest, BadArgumentsNameTheField) {
