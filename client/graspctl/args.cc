@@ -148,6 +148,8 @@ ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv) {
       ->capture_default_str();
   bench->add_flag("--json", a.bench.json, "print the report as JSON");
 
+  CLI::App* demo = AddDemoCommand(app, a.demo);
+
   ParseOutcome outcome;
   try {
     // CLI11 takes a mutable argv but does not write through it.
@@ -173,6 +175,9 @@ ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv) {
     a.command = Command::kUpload;
   } else if (make_scene->parsed()) {
     a.command = Command::kMakeScene;
+  } else if (demo->parsed()) {
+    a.command = Command::kDemo;
+    problem = CheckDemoArgs(a.demo);
   } else {
     a.command = Command::kBench;
     problem = FinishPlan(a.bench.plan, bench_text, false);

@@ -12,9 +12,11 @@
 
 #include <Eigen/Core>
 
+#include "client/graspctl/demo_args.h"
+
 namespace graspd::graspctl {
 
-enum class Command { kHealth, kPlan, kUpload, kMakeScene, kBench };
+enum class Command { kHealth, kPlan, kUpload, kMakeScene, kBench, kDemo };
 
 // Where the scene of a plan or bench comes from: exactly one is set.
 struct SceneSource {
@@ -66,6 +68,7 @@ struct GraspctlArgs {
   UploadArgs upload;
   MakeSceneArgs make_scene;
   BenchArgs bench;
+  DemoArgs demo;
 };
 
 struct ParseOutcome {

@@ -45,6 +45,8 @@ int RunGraspctl(const GraspctlArgs& args, std::ostream& out, std::ostream& err) 
       return RunMakeScene(args, out, err);
     case Command::kBench:
       return RunBenchCommand(args, out, err);
+    case Command::kDemo:
+      return RunDemo(args, out, err);
   }
   return kExitUsage;
 }

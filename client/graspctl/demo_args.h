@@ -1,0 +1,54 @@
+#pragma once
+// `graspctl demo`: analyse a recorded demonstration with
+// DemonstrationService.AnalyzeDemonstration (pipeline E).
+//
+//   graspctl --server ADDR demo --setup SETUP.json
+//       (--frames DIR [--fps 30] | --object-motion NAME=FILE.bvh ...)
+//       [--glove-csv FILE | --glove-bvh FILE] [--object-mesh NAME=FILE ...]
+//       [--mocap-metres-per-unit 1] [--stride 1] --out DIR [--json]
+//
+// --frames: PNG/JPEG files of DIR in name order; times from DIR/timestamps.txt
+// (one number of seconds per line, in the same order) or k / --fps.
+// --glove-csv: a header `t,thumb_x,thumb_y,thumb_z,index_x,...` (finger names
+// from the column prefixes, metres in the glove frame G), then one row per sample.
+// --glove-bvh: fingertips of a hand skeleton (core/mocap): relative to the
+// hand's root (G = the root) for the marker source, in the BVH world for mocap.
+// --object-motion: a part's pose track from a one-joint BVH (mocap source;
+// all tracks are sent frame by frame as object_poses). BVH lengths are
+// multiplied by --mocap-metres-per-unit; --stride sends every Nth BVH frame.
+// The setup file's format is documented in demo_setup.h.
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace graspd::graspctl {
+
+struct DemoArgs {
+  std::string setup_path;
+  std::string frames_dir;
+  double fps = 30.0;
+  std::string glove_csv;
+  std::string glove_bvh;
+  std::vector<std::string> object_meshes;   // NAME=FILE
+  std::vector<std::string> object_motions;  // NAME=FILE.bvh
+  double mocap_metres_per_unit = 1.0;
+  int stride = 1;
+  std::string out_dir;
+  bool json = false;
+  int deadline_ms = 600'000;
+};
+
+// Adds the `demo` subcommand writing into `args`.
+CLI::App* AddDemoCommand(CLI::App& app, DemoArgs& args);
+
+// "" when the combination of flags is usable, else "error: INVALID_ARGUMENT: ...".
+std::string CheckDemoArgs(const DemoArgs& args);
+
+// "NAME=VALUE" → {NAME, VALUE}; false when either side is empty.
+bool SplitAssignment(const std::string& text, std::string* name, std::string* value);
+
+}  // namespace graspd::graspctl
