@@ -10,6 +10,7 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/markers/aruco_dictionary.h"
 
@@ -45,17 +46,24 @@ Pose ToPose(const cv::Mat& rvec, const cv::Mat& tvec) {
   return X;
 }
 
-// Pose of one detected marker; false when PnP fails (degenerate corners).
-bool EstimatePose(const cv::Mat& camera_matrix, const cv::Mat& distortion,
-                  const std::vector<cv::Point2f>& corners, double side, MarkerObservation& out) {
-  const std::vector<cv::Point3d> object = MarkerCorners_M(side);
-  std::vector<cv::Point2d> image(corners.begin(), corners.end());
-  cv::Mat rvec, tvec;
-  if (!cv::solvePnP(object, image, camera_matrix, distortion, rvec, tvec, false,
-                    cv::SOLVEPNP_IPPE_SQUARE)) {
-    return false;
-  }
-  cv::solvePnPRefineLM(object, image, camera_matrix, distortion, rvec, tvec);
+// Sub-pixel corners with a search window of about half a marker cell. The
+// detector's own CORNER_REFINE_SUBPIX uses a fixed window (5 px half-size),
+// which on markers under ~40 px reaches past the black border into the bits
+// and the surroundings and biases the corners (on OpenCV's ChArUco photos
+// the single-marker distances came out 5-15 % long; with this window 1-3 %).
+void RefineCorners(const cv::Mat& image, int marker_bits, std::vector<cv::Point2f>& corners) {
+  double perimeter_px = 0;
+  for (std::size_t i = 0; i < 4; ++i) perimeter_px += cv::norm(corners[i] - corners[(i + 1) % 4]);
+  const double cell_px = perimeter_px / 4 / (marker_bits + 2);
+  const int half = std::clamp(static_cast<int>(std::lround(cell_px / 2)), 1, 10);
+  cv::cornerSubPix(image, corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
+}
+
+// RMS distance between the corners and their projection under (rvec, tvec).
+double ReprojectionErrorPx(const std::vector<cv::Point3d>& object,
+                           const std::vector<cv::Point2d>& image, const cv::Mat& camera_matrix,
+                           const cv::Mat& distortion, const cv::Mat& rvec, const cv::Mat& tvec) {
   std::vector<cv::Point2d> projected;
   cv::projectPoints(object, rvec, tvec, camera_matrix, distortion, projected);
   double sum_sq = 0;
@@ -63,8 +71,43 @@ bool EstimatePose(const cv::Mat& camera_matrix, const cv::Mat& distortion,
     const cv::Point2d d = projected[i] - image[i];
     sum_sq += d.dot(d);
   }
+  return std::sqrt(sum_sq / 4);
+}
+
+// Above this the IPPE solution is taken to be wrong rather than noisy.
+constexpr double kFallbackErrorPx = 2.0;
+
+// Pose of one detected marker; false when PnP fails (degenerate corners).
+bool EstimatePose(const cv::Mat& camera_matrix, const cv::Mat& distortion,
+                  const std::vector<cv::Point2f>& corners, double side, MarkerObservation& out) {
+  const std::vector<cv::Point3d> object = MarkerCorners_M(side);
+  const std::vector<cv::Point2d> image(corners.begin(), corners.end());
+  cv::Mat rvec, tvec;
+  if (!cv::solvePnP(object, image, camera_matrix, distortion, rvec, tvec, false,
+                    cv::SOLVEPNP_IPPE_SQUARE)) {
+    return false;
+  }
+  cv::solvePnPRefineLM(object, image, camera_matrix, distortion, rvec, tvec);
+  double error_px = ReprojectionErrorPx(object, image, camera_matrix, distortion, rvec, tvec);
+  if (!(error_px <= kFallbackErrorPx)) {
+    // OpenCV 4.6's IPPE_SQUARE returns a mirrored pose for a marker seen
+    // exactly face-on and upright (its rotation is 180 degrees about x, where
+    // the rotation-vector conversion breaks down); SQPnP does not.
+    cv::Mat rvec2, tvec2;
+    if (cv::solvePnP(object, image, camera_matrix, distortion, rvec2, tvec2, false,
+                     cv::SOLVEPNP_SQPNP)) {
+      cv::solvePnPRefineLM(object, image, camera_matrix, distortion, rvec2, tvec2);
+      const double error2_px =
+          ReprojectionErrorPx(object, image, camera_matrix, distortion, rvec2, tvec2);
+      if (error2_px < error_px || !std::isfinite(error_px)) {
+        rvec = rvec2;
+        tvec = tvec2;
+        error_px = error2_px;
+      }
+    }
+  }
   out.X_CM = ToPose(rvec, tvec);
-  out.reprojection_error_px = std::sqrt(sum_sq / 4);
+  out.reprojection_error_px = error_px;
   for (std::size_t i = 0; i < 4; ++i) out.corners_px[i] = {image[i].x, image[i].y};
   return std::isfinite(out.reprojection_error_px) && out.X_CM.matrix().allFinite();
 }
@@ -102,8 +145,8 @@ Result<ArucoMarkerTracker> ArucoMarkerTracker::Create(const CameraModel& camera,
   state->markers = std::move(markers);
   state->dictionary = *dict;
   state->parameters = cv::aruco::DetectorParameters::create();
-  // Sub-pixel corners: the pose is only as good as the corners.
-  state->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  // Corners are refined per marker in Detect (RefineCorners) instead.
+  state->parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_NONE;
   state->camera_matrix = (cv::Mat_<double>(3, 3) << camera.fx_px, 0, camera.cx_px, 0, camera.fy_px,
                           camera.cy_px, 0, 0, 1);
   if (!camera.distortion.empty()) state->distortion = cv::Mat(camera.distortion, true).t();
@@ -145,6 +188,7 @@ Result<std::vector<MarkerObservation>> ArucoMarkerTracker::Detect(
     }
     MarkerObservation obs;
     obs.id = ids[i];
+    RefineCorners(view, s.dictionary->markerSize, corners[i]);
     if (EstimatePose(s.camera_matrix, s.distortion, corners[i], side->second, obs))
       found.push_back(obs);
   }

@@ -1,9 +1,11 @@
 #pragma once
 // Square fiducial markers (ArUco) in grey images: detection with OpenCV's
-// aruco module (default detector parameters, sub-pixel corner refinement),
+// aruco module (default detector parameters), sub-pixel corners
+// (cornerSubPix with a window of half a marker cell, scaled to each marker),
 // then per marker a pose by solvePnP (IPPE_SQUARE) refined by
 // Levenberg-Marquardt (solvePnPRefineLM), with the RMS reprojection error of
-// the four corners under that pose.
+// the four corners under that pose; when that error exceeds 2 px, SQPnP (+ LM)
+// is tried too and the better pose kept.
 //
 // Frames. Camera frame C: OpenCV's (x right, y down, z forward). Marker frame
 // M: OpenCV's convention for estimatePoseSingleMarkers / SOLVEPNP_IPPE_SQUARE:

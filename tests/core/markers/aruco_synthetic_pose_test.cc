@@ -73,7 +73,7 @@ TEST(ArucoSyntheticPoseTest, RecoversKnownPosesWithin1cmAnd2Degrees) {
   auto tracker = ArucoMarkerTracker::Create(kCamera, "DICT_6X6_250", {{kId, kSide}});
   ASSERT_TRUE(tracker.ok()) << tracker.error().ToString();
   const std::vector<Pose> truths = {
-      MakePose({1, 0, 0}, 0, {0.0, 0.0, 0.4}),
+      MakePose({1, 0, 0}, 0, {0.0, 0.0, 0.4}),  // face-on and upright: the SQPnP fallback
       MakePose({0.3, -0.5, 0.1}, 35, {0.05, -0.03, 0.5}),
       MakePose({1, 1, 0}, 50, {-0.08, 0.06, 0.7}),
       MakePose({0, 0, 1}, 120, {0.1, 0.05, 0.9}),
