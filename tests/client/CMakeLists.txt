@@ -19,3 +19,10 @@ if(TARGET graspd AND TARGET graspctl)
     TIMEOUT 300
     ENVIRONMENT "GRASPD_BIN=$<TARGET_FILE:graspd>;GRASPCTL_BIN=$<TARGET_FILE:graspctl>")
 endif()
+
+# graspctl demo against a real in-process server on a synthetic folder.
+if(TARGET graspd_server_lib)
+  graspd_test(graspctl_demo_test SOURCES graspctl_demo_test.cc
+              DEPS graspd_graspctl graspd_server_test_support graspd_demonstration_test_support
+                   nlohmann_json::nlohmann_json opencv_imgcodecs)
+endif()
