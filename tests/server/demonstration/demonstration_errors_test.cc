@@ -159,6 +159,22 @@ TEST_F(DemonstrationErrorsTest, OtherMalformedMessages) {
   ExpectHealthy();
 }
 
+TEST_F(DemonstrationErrorsTest, ACancelledStreamLeavesTheServerHealthy) {
+  auto stub = v1::DemonstrationService::NewStub(server_.channel());
+  grpc::ClientContext context;
+  auto stream = stub->AnalyzeDemonstration(&context);
+  ASSERT_TRUE(stream->Write(SetupRequest(MocapSetup())));
+  // Frames wait for a glove sample at or after their time, which never comes.
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(stream->Write(PosesRequest(k * 0.01, "cube")));
+  context.TryCancel();
+  v1::AnalyzeDemonstrationResponse response;
+  while (stream->Read(&response)) {
+  }
+  EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::CANCELLED);
+  EXPECT_TRUE(server_.server().pool().WaitIdle(std::chrono::seconds(5)));
+  ExpectHealthy();
+}
+
 // A server of its own with tiny limits.
 class DemonstrationLimitsTest : public ::testing::Test {
  protected:
