@@ -61,6 +61,7 @@ void FillProgress(const ProcessedFrame& frame, const SessionSetup& setup,
   out.set_frames_processed(static_cast<std::uint32_t>(frame.frames_processed));
   out.set_timestamp_s(frame.t_s);
   out.set_glove_seen(frame.glove_seen);
+  out.set_processing_ms(frame.processing_ms);
   for (std::size_t i = 0; i < setup.parts.size(); ++i) {
     const PartFrameReport& report = frame.report.parts[i];
     v1::PartProgress* part = out.add_parts();

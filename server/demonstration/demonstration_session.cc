@@ -8,6 +8,11 @@
 namespace graspd::server {
 namespace {
 
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
 std::vector<std::string> FingerNames(const SessionSetup& setup) {
   return setup.glove ? setup.glove->finger_names : std::vector<std::string>{};
 }
@@ -73,6 +78,7 @@ Result<std::vector<ProcessedFrame>> DemonstrationSession::AddImage(double t_s,
                  std::to_string(png_or_jpeg.size()) + " bytes exceed the " +
                      std::to_string(limits_.max_frame_bytes) + "-byte frame limit"};
   }
+  const auto start = std::chrono::steady_clock::now();
   Result<GrayImage> image = DecodeGrayImage(png_or_jpeg, "frame.image.data");
   if (!image.ok()) return image.error();
   Result<std::vector<MarkerObservation>> markers = setup_.tracker->Detect(*image);
@@ -89,6 +95,7 @@ Result<std::vector<ProcessedFrame>> DemonstrationSession::AddImage(double t_s,
   };
   PendingFrame frame;
   frame.t_s = t_s;
+  frame.detect_ms = MsSince(start);
   for (const SessionPart& part : setup_.parts) {
     std::optional<Pose> X_CM = find(part.marker_id);
     frame.X_CP.push_back(X_CM ? std::optional<Pose>(*X_CM * part.X_MP) : std::nullopt);
@@ -136,6 +143,7 @@ Result<std::vector<ProcessedFrame>> DemonstrationSession::Drain(bool finishing) 
         for (const Eigen::Vector3d& p : *p_GF) p_CF->push_back(*frame.X_CG * p);
       }
     }
+    const auto start = std::chrono::steady_clock::now();
     graspd::Result<FrameReport> report = analyzer_.AddFrame(frame.t_s, frame.X_CP, p_CF);
     if (!report.ok()) {
       Error e = report.error();
@@ -149,6 +157,7 @@ Result<std::vector<ProcessedFrame>> DemonstrationSession::Drain(bool finishing) 
     out.t_s = frame.t_s;
     out.frames_processed = ++frames_processed_;
     out.glove_seen = p_CF.has_value();
+    out.processing_ms = frame.detect_ms + MsSince(start);
     for (std::size_t i = 0; i < report->parts.size(); ++i) {
       ++(report->parts[i].seen ? frames_seen_ : frames_missed_)[i];
     }

@@ -13,6 +13,7 @@
 // RESOURCE_EXHAUSTED for the limits); a rejected message changes nothing.
 // Not thread-safe: one session is driven by one thread at a time.
 
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -29,6 +30,7 @@ struct ProcessedFrame {
   double t_s = 0;
   std::uint64_t frames_processed = 0;        // including this one
   bool glove_seen = false;                   // fingertips were known in this frame
+  double processing_ms = 0;                  // decode + detect + map update
   FrameReport report;                        // per part: seen, points hit
   std::vector<std::uint32_t> frames_seen;    // per part, so far
   std::vector<std::uint32_t> frames_missed;  // per part, so far
@@ -55,6 +57,7 @@ class DemonstrationSession {
     double t_s = 0;
     std::vector<std::optional<Pose>> X_CP;
     std::optional<Pose> X_CG;  // nullopt: the glove was not seen
+    double detect_ms = 0;      // decode + detection (marker source)
   };
 
   DemonstrationSession(SessionSetup setup, DemonstrationLimits limits,

@@ -3,6 +3,8 @@
 // frames. Marker images are rendered from the true poses (one marker per part,
 // one on a glove holding B); the contact and grasp maps the server reports are
 // checked against the true geometry.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "core/mesh/triangle_mesh.h"
@@ -62,10 +64,16 @@ TEST(AirplaneAssemblyTest, ContactAndGraspMapsMatchTheTrueGeometry) {
   ASSERT_TRUE(out.status.ok()) << out.status.error_message();
   ASSERT_TRUE(out.result.has_value());
   ASSERT_EQ(out.progress.size(), 20u);
+  std::vector<double> frame_ms;
   for (const v1::DemonstrationProgress& p : out.progress) {
+    EXPECT_GT(p.processing_ms(), 0.0);
+    frame_ms.push_back(p.processing_ms());
     EXPECT_TRUE(p.glove_seen()) << "frame at " << p.timestamp_s();
     for (const v1::PartProgress& part : p.parts()) EXPECT_TRUE(part.seen()) << part.part_name();
   }
+  // Reported, not asserted (bench/ measures speed).
+  std::nth_element(frame_ms.begin(), frame_ms.begin() + frame_ms.size() / 2, frame_ms.end());
+  RecordProperty("median_processing_ms", std::to_string(frame_ms[frame_ms.size() / 2]));
   const v1::DemonstrationResult& result = *out.result;
   ASSERT_EQ(result.parts_size(), 2);
   const v1::PartMaps& a = result.parts(0);
