@@ -3,8 +3,8 @@
 #include <string>
 #include <utility>
 
+#include "server/demonstration/demonstration_request.h"
 #include "server/demonstration/demonstration_response.h"
-#include "server/demonstration/pose_conversion.h"
 #include "server/request_id.h"
 #include "server/status_mapping.h"
 
@@ -165,38 +165,15 @@ MaybeError AnalyzeDemonstrationReactor::Handle(v1::AnalyzeDemonstrationRequest& 
       }
       return Emit(session_->AddImage(request.frame().timestamp_s(), image.data()));
     }
-    case Request::kGloveSample: {
-      std::vector<Eigen::Vector3d> p_GF;
-      for (const v1::Vector3& p : request.glove_sample().fingertips_m()) {
-        p_GF.emplace_back(p.x(), p.y(), p.z());
-      }
-      return Emit(session_->AddGloveSample(request.glove_sample().timestamp_s(), std::move(p_GF)));
-    }
+    case Request::kGloveSample:
+      return Emit(session_->AddGloveSample(request.glove_sample().timestamp_s(),
+                                           ConvertFingertips(request.glove_sample())));
     case Request::kObjectPoses: {
-      const v1::ObjectPoses& poses = request.object_poses();
-      const std::vector<SessionPart>& parts = session_->setup().parts;
-      std::vector<std::optional<Pose>> X_CP(parts.size());
-      for (int i = 0; i < poses.part_poses_size(); ++i) {
-        const std::string field = "object_poses.part_poses[" + std::to_string(i) + "]";
-        const v1::PartPose& part_pose = poses.part_poses(i);
-        std::size_t k = 0;
-        while (k < parts.size() && parts[k].name != part_pose.part_name()) ++k;
-        if (k == parts.size()) {
-          return InvalidArgument(field + ".part_name",
-                                 "unknown part '" + part_pose.part_name() + "'");
-        }
-        if (X_CP[k]) return InvalidArgument(field + ".part_name", "listed twice");
-        Result<Pose> pose = FromProtoPose(part_pose.pose(), field + ".pose");
-        if (!pose.ok()) return pose.error();
-        X_CP[k] = *pose;
-      }
-      std::optional<Pose> X_CG;
-      if (poses.has_glove_pose()) {
-        Result<Pose> pose = FromProtoPose(poses.glove_pose(), "object_poses.glove_pose");
-        if (!pose.ok()) return pose.error();
-        X_CG = *pose;
-      }
-      return Emit(session_->AddPoses(poses.timestamp_s(), std::move(X_CP), X_CG));
+      Result<ObjectPoseSet> poses =
+          ConvertObjectPoses(request.object_poses(), session_->setup().parts);
+      if (!poses.ok()) return poses.error();
+      return Emit(session_->AddPoses(request.object_poses().timestamp_s(), std::move(poses->X_CP),
+                                     poses->X_CG));
     }
     default:
       return InvalidArgument("message", "unexpected message");
