@@ -122,6 +122,23 @@ TEST(ManipnetCupTest, GraspMapLiesWhereTheFingertipsCameNearTheCup) {
   EXPECT_EQ(maps.trajectory_size(), static_cast<int>(frames.size()));
   ASSERT_EQ(out.result->fingertips_size(), 3);
   EXPECT_EQ(out.result->fingertips(1).positions_size(), static_cast<int>(frames.size()));
+
+  // Weighted by distance (1 - d / r_g per touch): never more than the plain count,
+  // and the same points touched (up to points at the very rim, weight ~0).
+  requests[0].mutable_setup()->set_weight_by_distance(true);
+  StreamOutcome weighted = RunDemonstration(server.channel(), requests);
+  ASSERT_TRUE(weighted.status.ok()) << weighted.status.error_message();
+  const v1::PartMaps& w = weighted.result->parts(0);
+  int weighted_touched = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int k = static_cast<int>(i);
+    EXPECT_LE(w.grasp_counts(k), maps.grasp_counts(k) + 1e-4f) << "point " << i;
+    if (w.grasp_counts(k) > 0) ++weighted_touched;
+    if (maps.grasp_counts(k) == 0) {
+      EXPECT_EQ(w.grasp_counts(k), 0.0f) << "point " << i;
+    }
+  }
+  EXPECT_GE(weighted_touched, grasped * 9 / 10);
 }
 
 }  // namespace
