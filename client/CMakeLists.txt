@@ -1,7 +1,7 @@
 # graspd_client: the C++ client library (channel, deadlines, x-request-id,
 # Health, PlanGrasps, UploadScene). graspd_graspctl: graspctl's testable parts
 # (argument parsing, request building, JSON, PNG/PLY rendering, load generation).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -14,11 +14,11 @@ graspd_library(graspd_graspctl
           graspctl/render_png.cc graspctl/top_view.cc graspctl/render_ply.cc graspctl/bench.cc
           graspctl/progress_bar.cc graspctl/commands.cc graspctl/plan_command.cc
           graspctl/demo_args.cc graspctl/demo_setup.cc graspctl/demo_inputs.cc
-          graspctl/demo_outputs.cc graspctl/demo_command.cc
+          graspctl/demo_outputs.cc graspctl/demo_frames.cc graspctl/demo_command.cc
   PUBLIC_DEPS graspd_client graspd_core_io graspd_core_scene graspd_core_common
               graspd_core_mesh graspd_core_mocap graspd_core_markers opencv_core Eigen3::Eigen
-  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs CLI11::CLI11 nlohmann_json::nlohmann_json
-               Threads::Threads)
+  PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio CLI11::CLI11
+               nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(graspd_graspctl SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(graspctl graspctl/main.cc)

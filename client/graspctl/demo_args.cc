@@ -7,10 +7,11 @@ namespace graspd::graspctl {
 CLI::App* AddDemoCommand(CLI::App& app, DemoArgs& args) {
   CLI::App* demo = app.add_subcommand("demo", "grasp and contact maps from a demonstration");
   demo->add_option("--setup", args.setup_path, "set-up JSON (see demo_setup.h)")->required();
-  demo->add_option("--frames", args.frames_dir, "folder of PNG/JPEG marker frames");
-  demo->add_option("--fps", args.fps, "frame rate when the folder has no timestamps.txt")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  demo->add_option("--frames", args.frames_dir, "folder of PNG/JPEG marker frames, or a video");
+  demo->add_option("--fps", args.fps,
+                   "frame rate for a folder without timestamps.txt (default 30) or a video "
+                   "(default: its own)")
+      ->check(CLI::PositiveNumber);
   demo->add_option("--glove-csv", args.glove_csv, "glove samples: t,<finger>_x,_y,_z,...");
   demo->add_option("--glove-bvh", args.glove_bvh, "glove samples from a hand skeleton BVH");
   demo->add_option("--object-mesh", args.object_meshes, "NAME=FILE: mesh of part NAME");

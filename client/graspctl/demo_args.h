@@ -3,12 +3,13 @@
 // DemonstrationService.AnalyzeDemonstration (pipeline E).
 //
 //   graspctl --server ADDR demo --setup SETUP.json
-//       (--frames DIR [--fps 30] | --object-motion NAME=FILE.bvh ...)
+//       (--frames DIR|VIDEO [--fps N] | --object-motion NAME=FILE.bvh ...)
 //       [--glove-csv FILE | --glove-bvh FILE] [--object-mesh NAME=FILE ...]
 //       [--mocap-metres-per-unit 1] [--stride 1] --out DIR [--json]
 //
 // --frames: PNG/JPEG files of DIR in name order; times from DIR/timestamps.txt
-// (one number of seconds per line, in the same order) or k / --fps.
+// (one number of seconds per line, in the same order) or k / --fps (default
+// 30); or a video file (OpenCV videoio), timed by the container or k / --fps.
 // --glove-csv: a header `t,thumb_x,thumb_y,thumb_z,index_x,...` (finger names
 // from the column prefixes, metres in the glove frame G), then one row per sample.
 // --glove-bvh: fingertips of a hand skeleton (core/mocap): relative to the
@@ -30,7 +31,7 @@ namespace graspd::graspctl {
 struct DemoArgs {
   std::string setup_path;
   std::string frames_dir;
-  double fps = 30.0;
+  double fps = 0.0;  // 0: folder 30 Hz, video its own rate
   std::string glove_csv;
   std::string glove_bvh;
   std::vector<std::string> object_meshes;   // NAME=FILE

@@ -1,15 +1,15 @@
 // graspctl demo: read a recorded demonstration, stream it through
 // AnalyzeDemonstration, write the maps and trajectories, print a summary.
 #include <algorithm>
-#include <atomic>
+#include <limits>
 #include <thread>
 
 #include "client/graspctl/commands.h"
+#include "client/graspctl/demo_frames.h"
 #include "client/graspctl/demo_inputs.h"
 #include "client/graspctl/demo_outputs.h"
 #include "client/graspctl/demo_setup.h"
 #include "client/graspd_client.h"
-#include "core/io/cloud_file.h"
 #include "graspd/v1/demonstration_service.grpc.pb.h"
 
 namespace graspd::graspctl {
@@ -74,25 +74,20 @@ Request PosesRequest(const std::vector<ObjectMotion>& motions, std::size_t k) {
   return request;
 }
 
-Result<Request> FrameRequest(const FrameFile& frame) {
-  Result<std::string> bytes = ReadFileToString(frame.path);
-  if (!bytes.ok()) return bytes.error();
+Request FrameRequest(EncodedFrame frame) {
   Request request;
   request.mutable_frame()->set_timestamp_s(frame.t_s);
-  const bool png =
-      frame.path.size() >= 4 && (frame.path.ends_with(".png") || frame.path.ends_with(".PNG"));
-  request.mutable_frame()->mutable_image()->set_encoding(png ? v1::IMAGE_ENCODING_PNG
-                                                             : v1::IMAGE_ENCODING_JPEG);
-  request.mutable_frame()->mutable_image()->set_data(std::move(bytes).value());
+  request.mutable_frame()->mutable_image()->set_encoding(frame.png ? v1::IMAGE_ENCODING_PNG
+                                                                   : v1::IMAGE_ENCODING_JPEG);
+  request.mutable_frame()->mutable_image()->set_data(std::move(frame.bytes));
   return request;
 }
 
 struct Inputs {
   v1::DemonstrationSetup setup;
   std::optional<GloveSamples> glove;
-  std::vector<FrameFile> frames;
-  std::vector<ObjectMotion> motions;
-  std::size_t pose_steps() const { return motions.empty() ? frames.size() : motions[0].t_s.size(); }
+  std::optional<FrameSource> frames;  // marker source
+  std::vector<ObjectMotion> motions;  // mocap source
 };
 
 Result<Inputs> LoadInputs(const DemoArgs& demo) {
@@ -130,9 +125,9 @@ Result<Inputs> LoadInputs(const DemoArgs& demo) {
       in.motions.push_back(std::move(motion).value());
     }
   } else {
-    Result<std::vector<FrameFile>> frames = ListFrames(demo.frames_dir, demo.fps);
+    Result<FrameSource> frames = FrameSource::Open(demo.frames_dir, demo.fps);
     if (!frames.ok()) return frames.error();
-    in.frames = std::move(frames).value();
+    in.frames.emplace(std::move(frames).value());
   }
   return in;
 }
@@ -142,7 +137,7 @@ Result<Inputs> LoadInputs(const DemoArgs& demo) {
 int RunDemo(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
   Result<Inputs> inputs = LoadInputs(args.demo);
   if (!inputs.ok()) return ReportLocalError(inputs.error(), err);
-  const Inputs& in = *inputs;
+  Inputs& in = *inputs;
 
   client::ClientOptions options;
   options.address = args.server;
@@ -159,27 +154,32 @@ int RunDemo(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
     bool open = stream->Write(setup);
     std::size_t g = 0;
     const std::size_t glove_count = in.glove ? in.glove->t_s.size() : 0;
-    for (std::size_t k = 0; open && k < in.pose_steps(); ++k) {
-      const double t = in.motions.empty() ? in.frames[k].t_s : in.motions[0].t_s[k];
-      // Glove samples up to the frame's time go first, so the server can process it at once.
+    // Glove samples up to a frame's time go first, so the server can process it at once.
+    auto send_glove_until = [&](double t) {
       for (; open && g < glove_count && in.glove->t_s[g] <= t; ++g) {
         open = stream->Write(GloveRequest(*in.glove, g));
       }
-      if (!open) break;
-      if (in.motions.empty()) {
-        Result<Request> frame = FrameRequest(in.frames[k]);
+    };
+    if (in.frames) {
+      while (open) {
+        Result<std::optional<EncodedFrame>> frame = in.frames->Next();
         if (!frame.ok()) {
           local_error = frame.error();
           context.TryCancel();
           break;
         }
-        open = stream->Write(*frame);
-      } else {
-        open = stream->Write(PosesRequest(in.motions, k));
+        if (!frame->has_value()) break;
+        send_glove_until((*frame)->t_s);
+        if (open) open = stream->Write(FrameRequest(std::move(**frame)));
+      }
+    } else {
+      for (std::size_t k = 0; open && k < in.motions[0].t_s.size(); ++k) {
+        send_glove_until(in.motions[0].t_s[k]);
+        if (open) open = stream->Write(PosesRequest(in.motions, k));
       }
     }
-    for (; open && g < glove_count; ++g) open = stream->Write(GloveRequest(*in.glove, g));
-    if (open) {
+    send_glove_until(std::numeric_limits<double>::infinity());
+    if (open && !local_error) {
       Request finish;
       finish.mutable_finish();
       stream->Write(finish);

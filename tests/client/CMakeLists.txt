@@ -24,5 +24,5 @@ endif()
 if(TARGET graspd_server_lib)
   graspd_test(graspctl_demo_test SOURCES graspctl_demo_test.cc
               DEPS graspd_graspctl graspd_server_test_support graspd_demonstration_test_support
-                   nlohmann_json::nlohmann_json opencv_imgcodecs)
+                   nlohmann_json::nlohmann_json opencv_imgcodecs opencv_videoio)
 endif()

@@ -3,6 +3,7 @@
 // a real in-process graspd, and the PLY / PNG / JSON outputs read back.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "client/graspctl/args.h"
 #include "client/graspctl/commands.h"
@@ -181,6 +183,33 @@ TEST_F(GraspctlDemoTest, WritesMapsAndTrajectoriesForASyntheticFolder) {
   const json trajectories = json::parse(trajectories_file);
   EXPECT_EQ(trajectories["parts"]["aileron_b"].size(), 8u);
   EXPECT_EQ(trajectories["fingertips"]["thumb"].size(), 8u);
+}
+
+TEST_F(GraspctlDemoTest, ReadsTheFramesFromAVideoFile) {
+  GRASPD_REQUIRE_DATA(graspd::testing::DataPath("meshes/airplane_assembly/mini_fixedwing_02"));
+  WriteDemonstration(6);
+  // The same frames as a Motion-JPEG AVI (OpenCV's built-in writer) at 30 Hz.
+  const fs::path video = dir_ / "frames.avi";
+  {
+    cv::VideoWriter writer(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 30.0,
+                           cv::Size(640, 480), false);
+    ASSERT_TRUE(writer.isOpened());
+    for (int k = 0; k < 6; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame_%03d.png", k);
+      writer.write(cv::imread((dir_ / "frames" / name).string(), cv::IMREAD_GRAYSCALE));
+    }
+  }
+  server::testing::TestServer server;
+  std::vector<std::string> words = DemoWords(server.address());
+  std::replace(words.begin(), words.end(), (dir_ / "frames").string(), video.string());
+  std::string out, err;
+  ASSERT_EQ(RunWords(words, &out, &err), kExitOk) << err;
+  const json summary = json::parse(out);
+  EXPECT_EQ(summary["frames_processed"], 6);
+  EXPECT_EQ(summary["parts"][0]["frames_seen"], 6);
+  EXPECT_GT(summary["parts"][0]["contact_points"].get<int>(), 0);
+  EXPECT_GT(summary["parts"][1]["grasp_points"].get<int>(), 0);
 }
 
 TEST_F(GraspctlDemoTest, BadLocalInputIsAUsageError) {
