@@ -34,16 +34,21 @@ graspd_library(graspd_server_conversion
   PUBLIC_DEPS graspd_proto graspd_core_io graspd_core_planning graspd_server_config
               graspd_server_scene_store)
 
-# The service, its call reactors and the GraspdServer that hosts them.
-graspd_library(graspd_server_lib
-  SOURCES request_id.cc call_log.cc plan_grasps_reactor.cc upload_scene_reactor.cc
-          grasp_planning_service.cc graspd_server.cc
-  PUBLIC_DEPS graspd_server_conversion graspd_server_pool graspd_server_scene_store
-              graspd_server_logging graspd_server_config graspd_proto gRPC::grpc++
-              gRPC::grpc++_reflection graspd_server_demonstration)
+# Per-call plumbing every service shares: request ids and the one log line per call.
+graspd_library(graspd_server_calls
+  SOURCES request_id.cc call_log.cc
+  PUBLIC_DEPS graspd_server_logging graspd_proto gRPC::grpc++)
 
 # DemonstrationService (pipeline E).
 add_subdirectory(demonstration)
+
+# The planning service, its call reactors and the GraspdServer that hosts every service.
+graspd_library(graspd_server_lib
+  SOURCES plan_grasps_reactor.cc upload_scene_reactor.cc grasp_planning_service.cc
+          graspd_server.cc
+  PUBLIC_DEPS graspd_server_calls graspd_server_conversion graspd_server_pool
+              graspd_server_scene_store graspd_server_logging graspd_server_config graspd_proto
+              gRPC::grpc++ gRPC::grpc++_reflection graspd_server_demonstration)
 
 add_executable(graspd main.cc)
 target_link_libraries(graspd PRIVATE graspd_server_lib)

@@ -30,6 +30,15 @@ default_gripper:                # an OnRobot RG2; used for each gripper member a
   finger_thickness_m: 0.01
   opening_margin_m: 0.01
   max_force_n: 40.0
+demonstration:                  # per AnalyzeDemonstration session (pipeline E)
+  max_mesh_bytes: 33554432      # 32 MiB per part mesh
+  max_frame_bytes: 16777216     # 16 MiB per PNG/JPEG frame
+  max_frames: 200000
+  max_parts: 16
+  max_fingers: 10
+  max_points_per_part: 1000000
+  default_points_per_part: 10000
+  max_pending_frames: 10000     # frames waiting for a later glove sample
 planner:                        # pipeline A (TabletopPlannerConfig)
   voxel_size_m: 0.005
   plane_distance_m: 0.01

@@ -19,7 +19,8 @@ GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger
   scenes_ = std::make_unique<SceneStore>(config_.scene_store);
   context_.reset(new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}});
   service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
-  demonstration_service_ = std::make_unique<DemonstrationServiceImpl>(*context_);
+  demonstration_service_ =
+      std::make_unique<DemonstrationServiceImpl>(*context_, config_.demonstration);
 }
 
 GraspdServer::~GraspdServer() { Shutdown(); }

@@ -63,6 +63,21 @@ MaybeError ValidateServerConfig(const ServerConfig& c) {
     return InvalidArgument("max_message_bytes", "must fit in 32 bits (at most 2000000000)");
   }
   if (auto e = AtLeast(c.default_max_objects, 1, "limits.max_objects")) return e;
+  const DemonstrationLimits& d = c.demonstration;
+  for (auto [value, key] :
+       {std::pair<std::int64_t, const char*>{d.max_mesh_bytes, "max_mesh_bytes"},
+        {d.max_frame_bytes, "max_frame_bytes"},
+        {static_cast<std::int64_t>(d.max_frames), "max_frames"},
+        {d.max_parts, "max_parts"},
+        {d.max_fingers, "max_fingers"},
+        {d.max_points_per_part, "max_points_per_part"},
+        {d.default_points_per_part, "default_points_per_part"}}) {
+    if (auto e = AtLeast(value, 1, (std::string("demonstration.") + key).c_str())) return e;
+  }
+  if (d.default_points_per_part > d.max_points_per_part) {
+    return InvalidArgument("demonstration.default_points_per_part",
+                           "must not exceed demonstration.max_points_per_part");
+  }
   constexpr std::array<std::string_view, 7> kLevels = {"trace", "debug",    "info", "warn",
                                                        "error", "critical", "off"};
   if (std::find(kLevels.begin(), kLevels.end(), c.log_level) == kLevels.end()) {

@@ -9,6 +9,7 @@
 #include "core/common/result.h"
 #include "core/grasp/gripper.h"
 #include "core/planning/tabletop_planner.h"
+#include "server/demonstration/demonstration_limits.h"
 
 namespace graspd::server {
 
@@ -37,6 +38,7 @@ struct ServerConfig {
   std::uint32_t default_max_objects = 64;  // PlanLimits.max_objects == 0
   Gripper default_gripper;                 // members a request leaves at 0
   TabletopPlannerConfig planner;           // pipeline A parameters
+  DemonstrationLimits demonstration;       // per AnalyzeDemonstration session
 };
 
 // Worker threads actually started (resolves 0 to the hardware concurrency).

@@ -7,4 +7,4 @@ graspd_library(graspd_server_demonstration
   PUBLIC_DEPS graspd_proto graspd_core_demonstration graspd_core_markers graspd_core_mesh
               graspd_core_io graspd_server_pool graspd_server_logging graspd_server_config
               graspd_server_scene_store gRPC::grpc++
-  PRIVATE_DEPS graspd_server_conversion graspd_server_lib)
+  PRIVATE_DEPS graspd_server_conversion graspd_server_calls)
