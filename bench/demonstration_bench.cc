@@ -17,8 +17,10 @@
 #include <benchmark/benchmark.h>
 
 #include "core/demonstration/demonstration_analyzer.h"
+#include "core/markers/aruco_marker_tracker.h"
 #include "core/mesh/surface_sampler.h"
 #include "core/mesh/triangle_mesh.h"
+#include "tests/server/demonstration/marker_scene.h"
 
 namespace graspd {
 namespace {
@@ -197,6 +199,70 @@ void BM_BruteForceFrame(benchmark::State& state) {
   }
 }
 
+// The whole per-frame work of a marker-driven session at 640x480, as the
+// server does it: decode the PNG, detect the three markers (two parts and the
+// glove) and estimate their poses, compose X_CP = X_CM X_MP, then AddFrame.
+// Frames are rendered beforehand from the same scene (markers rigidly on the
+// parts), so the poses the tracker recovers drive the analyzer.
+void BM_FullFrame(benchmark::State& state) {
+  const std::string name = kParts[state.range(0)];
+  const Scene& scene = SceneFor(name);
+  testing::SyntheticCamera camera;
+  const auto facing = [](double x, double y) {
+    Pose X;  // marker z towards the camera
+    X.linear() = Eigen::AngleAxisd(3.14159265358979, Eigen::Vector3d::UnitX()).matrix();
+    X.translation() = Eigen::Vector3d(x, y, 0.6);
+    return X;
+  };
+  // Marker-to-part transforms chosen so the markers face the camera at frame 0.
+  const Pose X_PM[2] = {scene.frames[0].X_CP[0]->inverse() * facing(-0.09, -0.05),
+                        scene.frames[0].X_CP[1]->inverse() * facing(0.09, -0.05)};
+  const Pose X_CGlove = facing(0.0, 0.09);
+  std::vector<std::string> pngs;
+  for (const Frame& f : scene.frames) {
+    pngs.push_back(testing::RenderMarkersPng(
+        camera,
+        {{1, 0.05, *f.X_CP[0] * X_PM[0]}, {2, 0.05, *f.X_CP[1] * X_PM[1]}, {3, 0.05, X_CGlove}}));
+  }
+  CameraModel model{640, 480, camera.fx_px, camera.fy_px, camera.cx_px, camera.cy_px, {}};
+  auto tracker =
+      ArucoMarkerTracker::Create(model, "DICT_6X6_250", {{1, 0.05}, {2, 0.05}, {3, 0.05}});
+  if (!tracker.ok()) throw std::runtime_error(tracker.error().ToString());
+  auto created = DemonstrationAnalyzer::Create(
+      {{"fuselage", scene.fuselage.points, scene.fuselage.surface_area_m2},
+       {name, scene.part.points, scene.part.surface_area_m2}},
+      {"thumb", "index", "middle"}, {kGraspRadius, kContactRadius, false});
+  if (!created.ok()) throw std::runtime_error(created.error().ToString());
+  DemonstrationAnalyzer analyzer = std::move(created).value();
+  std::vector<double> ms;
+  double seen = 0;
+  std::size_t k = 0;
+  double t_offset = 0;
+  for (auto _ : state) {
+    const std::size_t i = k % kFrames;
+    const auto start = std::chrono::steady_clock::now();
+    Result<GrayImage> image = DecodeGrayImage(pngs[i], "frame.image");
+    if (!image.ok()) throw std::runtime_error(image.error().ToString());
+    Result<std::vector<MarkerObservation>> markers = tracker->Detect(*image);
+    if (!markers.ok()) throw std::runtime_error(markers.error().ToString());
+    std::vector<std::optional<Pose>> X_CP(2);
+    for (const MarkerObservation& m : *markers) {
+      if (m.id == 1 || m.id == 2) X_CP[m.id - 1] = m.X_CM * X_PM[m.id - 1].inverse();
+    }
+    Result<FrameReport> report =
+        analyzer.AddFrame(scene.frames[i].t_s + t_offset, X_CP, scene.frames[i].p_CF);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
+    if (!report.ok()) throw std::runtime_error(report.error().ToString());
+    seen += static_cast<double>(markers->size());
+    if (++k % kFrames == 0) t_offset += kFrames;
+  }
+  state.counters["median_ms"] = Percentile(ms, 0.5);
+  state.counters["p90_ms"] = Percentile(ms, 0.9);
+  state.counters["markers_per_frame"] = seen / static_cast<double>(ms.size());
+}
+
+BENCHMARK(BM_FullFrame)->Arg(0)->Arg(1)->ArgName("part")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnalyzerFrame)->Arg(0)->Arg(1)->ArgName("part")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BruteForceFrame)
     ->Arg(0)
