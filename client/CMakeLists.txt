@@ -15,7 +15,7 @@ graspd_library(graspd_graspctl
           graspctl/progress_bar.cc graspctl/commands.cc graspctl/plan_command.cc
           graspctl/demo_args.cc graspctl/demo_setup.cc graspctl/demo_inputs.cc
           graspctl/demo_outputs.cc graspctl/demo_frames.cc graspctl/demo_command.cc
-  PUBLIC_DEPS graspd_client graspd_core_io graspd_core_scene graspd_core_common
+  PUBLIC_DEPS graspd_client graspd_proto_convert graspd_core_io graspd_core_scene graspd_core_common
               graspd_core_mesh graspd_core_mocap graspd_core_markers opencv_core Eigen3::Eigen
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_videoio CLI11::CLI11
                nlohmann_json::nlohmann_json Threads::Threads)

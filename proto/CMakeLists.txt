@@ -34,3 +34,8 @@ add_library(graspd_proto STATIC ${GEN_SRCS} status_code_name.cc)
 target_include_directories(graspd_proto SYSTEM PUBLIC ${GEN_DIR})
 target_include_directories(graspd_proto PUBLIC ${GRASPD_ROOT})
 target_link_libraries(graspd_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
+
+# API ↔ core conversions that both the server and the client need.
+graspd_library(graspd_proto_convert
+  SOURCES convert/packed_cloud_conversion.cc
+  PUBLIC_DEPS graspd_proto graspd_core_io)

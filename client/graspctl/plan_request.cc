@@ -2,33 +2,12 @@
 
 #include "core/io/cloud_file.h"
 #include "core/scene/synthetic_tabletop_scene.h"
+#include "proto/convert/packed_cloud_conversion.h"
 
 namespace graspd::graspctl {
 namespace {
 
 namespace v1 = graspd::v1;
-
-v1::PointFieldType ToProto(PackedFieldType t) {
-  switch (t) {
-    case PackedFieldType::kInt8:
-      return v1::POINT_FIELD_TYPE_INT8;
-    case PackedFieldType::kUint8:
-      return v1::POINT_FIELD_TYPE_UINT8;
-    case PackedFieldType::kInt16:
-      return v1::POINT_FIELD_TYPE_INT16;
-    case PackedFieldType::kUint16:
-      return v1::POINT_FIELD_TYPE_UINT16;
-    case PackedFieldType::kInt32:
-      return v1::POINT_FIELD_TYPE_INT32;
-    case PackedFieldType::kUint32:
-      return v1::POINT_FIELD_TYPE_UINT32;
-    case PackedFieldType::kFloat32:
-      return v1::POINT_FIELD_TYPE_FLOAT32;
-    case PackedFieldType::kFloat64:
-      return v1::POINT_FIELD_TYPE_FLOAT64;
-  }
-  return v1::POINT_FIELD_TYPE_UNSPECIFIED;
-}
 
 void SetVector(v1::Vector3* out, double x, double y, double z) {
   out->set_x(x);
@@ -37,23 +16,6 @@ void SetVector(v1::Vector3* out, double x, double y, double z) {
 }
 
 }  // namespace
-
-void ToProto(const PackedCloud& packed, v1::PackedPointCloud& out) {
-  out.set_frame_id(packed.frame_id);
-  out.set_width(packed.width);
-  out.set_height(packed.height);
-  out.clear_fields();
-  for (const PackedField& f : packed.fields) {
-    v1::PointField* pf = out.add_fields();
-    pf->set_name(f.name);
-    pf->set_offset_bytes(f.offset_bytes);
-    pf->set_type(ToProto(f.type));
-    pf->set_count(f.count);
-  }
-  out.set_point_step_bytes(packed.point_step_bytes);
-  out.set_row_step_bytes(packed.row_step_bytes);
-  out.set_data(packed.data);
-}
 
 void ApplyPlanOptions(const PlanArgs& args, v1::PlanGraspsRequest& request) {
   request.set_planner(args.planner == "auto" ? v1::PLANNER_AUTO : v1::PLANNER_BOX);

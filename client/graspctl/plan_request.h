@@ -11,6 +11,7 @@
 #include "core/common/result.h"
 #include "core/io/packed_cloud.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
+#include "proto/convert/packed_cloud_conversion.h"
 
 namespace graspd::graspctl {
 
@@ -26,7 +27,5 @@ Result<LoadedPlan> LoadPlan(const PlanArgs& args, bool decode_locally);
 
 // PlanArgs' options (planner, ROI, gripper, gravity, limits) onto `request`.
 void ApplyPlanOptions(const PlanArgs& args, graspd::v1::PlanGraspsRequest& request);
-
-void ToProto(const PackedCloud& packed, graspd::v1::PackedPointCloud& out);
 
 }  // namespace graspd::graspctl

@@ -4,7 +4,8 @@ graspd_library(graspd_server_demonstration
   SOURCES pose_conversion.cc glove_track.cc demonstration_setup.cc demonstration_session.cc
           demonstration_response.cc demonstration_request.cc
           analyze_demonstration_reactor.cc demonstration_service.cc
-  PUBLIC_DEPS graspd_proto graspd_core_demonstration graspd_core_markers graspd_core_mesh
+  PUBLIC_DEPS graspd_proto graspd_proto_convert graspd_core_demonstration graspd_core_markers
+              graspd_core_mesh
               graspd_core_io graspd_server_pool graspd_server_logging graspd_server_config
               graspd_server_scene_store gRPC::grpc++
   PRIVATE_DEPS graspd_server_conversion graspd_server_calls)

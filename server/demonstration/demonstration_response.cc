@@ -1,48 +1,14 @@
 #include "server/demonstration/demonstration_response.h"
 
 #include "core/io/packed_cloud.h"
+#include "proto/convert/packed_cloud_conversion.h"
 #include "server/demonstration/pose_conversion.h"
 
 namespace graspd::server {
 namespace {
 
-v1::PointFieldType ToProtoFieldType(PackedFieldType type) {
-  switch (type) {
-    case PackedFieldType::kInt8:
-      return v1::POINT_FIELD_TYPE_INT8;
-    case PackedFieldType::kUint8:
-      return v1::POINT_FIELD_TYPE_UINT8;
-    case PackedFieldType::kInt16:
-      return v1::POINT_FIELD_TYPE_INT16;
-    case PackedFieldType::kUint16:
-      return v1::POINT_FIELD_TYPE_UINT16;
-    case PackedFieldType::kInt32:
-      return v1::POINT_FIELD_TYPE_INT32;
-    case PackedFieldType::kUint32:
-      return v1::POINT_FIELD_TYPE_UINT32;
-    case PackedFieldType::kFloat32:
-      return v1::POINT_FIELD_TYPE_FLOAT32;
-    case PackedFieldType::kFloat64:
-      return v1::POINT_FIELD_TYPE_FLOAT64;
-  }
-  return v1::POINT_FIELD_TYPE_UNSPECIFIED;
-}
-
 void FillModelPoints(const SessionPart& part, v1::PackedPointCloud& out) {
-  const PackedCloud packed = PackCloud(PointCloud::Unorganized(part.p_PM, part.name));
-  out.set_frame_id(part.name);
-  out.set_width(packed.width);
-  out.set_height(packed.height);
-  for (const PackedField& field : packed.fields) {
-    v1::PointField* f = out.add_fields();
-    f->set_name(field.name);
-    f->set_offset_bytes(field.offset_bytes);
-    f->set_type(ToProtoFieldType(field.type));
-    f->set_count(field.count);
-  }
-  out.set_point_step_bytes(packed.point_step_bytes);
-  out.set_row_step_bytes(packed.row_step_bytes);
-  out.set_data(packed.data);
+  ToProto(PackCloud(PointCloud::Unorganized(part.p_PM, part.name)), out);
 }
 
 void FillFingerSummaries(const PartDemonstrationResult& part, v1::PartMaps& out) {
