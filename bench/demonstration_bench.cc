@@ -107,15 +107,20 @@ std::map<std::string, std::vector<std::uint32_t>>& KdTreeContactsPerFrame() {
 
 const char* const kParts[] = {"wheel_left", "aileron_left"};
 
+// The fuselage and `part_name`, three fingers, the benchmark's radii.
+DemonstrationAnalyzer MakeAnalyzer(const Scene& scene, const std::string& part_name) {
+  auto created = DemonstrationAnalyzer::Create(
+      {{"fuselage", scene.fuselage.points, scene.fuselage.surface_area_m2},
+       {part_name, scene.part.points, scene.part.surface_area_m2}},
+      {"thumb", "index", "middle"}, {kGraspRadius, kContactRadius, false});
+  if (!created.ok()) throw std::runtime_error(created.error().ToString());
+  return std::move(created).value();
+}
+
 void BM_AnalyzerFrame(benchmark::State& state) {
   const std::string name = kParts[state.range(0)];
   const Scene& scene = SceneFor(name);
-  auto created = DemonstrationAnalyzer::Create(
-      {{"fuselage", scene.fuselage.points, scene.fuselage.surface_area_m2},
-       {name, scene.part.points, scene.part.surface_area_m2}},
-      {"thumb", "index", "middle"}, {kGraspRadius, kContactRadius, false});
-  if (!created.ok()) throw std::runtime_error(created.error().ToString());
-  DemonstrationAnalyzer analyzer = std::move(created).value();
+  DemonstrationAnalyzer analyzer = MakeAnalyzer(scene, name);
   std::vector<double> ms;
   std::vector<std::uint32_t> contacts(kFrames, 0);
   double grasp_points = 0, contact_points = 0;
@@ -228,12 +233,7 @@ void BM_FullFrame(benchmark::State& state) {
   auto tracker =
       ArucoMarkerTracker::Create(model, "DICT_6X6_250", {{1, 0.05}, {2, 0.05}, {3, 0.05}});
   if (!tracker.ok()) throw std::runtime_error(tracker.error().ToString());
-  auto created = DemonstrationAnalyzer::Create(
-      {{"fuselage", scene.fuselage.points, scene.fuselage.surface_area_m2},
-       {name, scene.part.points, scene.part.surface_area_m2}},
-      {"thumb", "index", "middle"}, {kGraspRadius, kContactRadius, false});
-  if (!created.ok()) throw std::runtime_error(created.error().ToString());
-  DemonstrationAnalyzer analyzer = std::move(created).value();
+  DemonstrationAnalyzer analyzer = MakeAnalyzer(scene, name);
   std::vector<double> ms;
   double seen = 0;
   std::size_t k = 0;

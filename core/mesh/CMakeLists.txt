@@ -7,6 +7,7 @@ graspd_library(graspd_core_mesh
     point_kd_tree.cc
     stl_reader.cc
     surface_sampler.cc
+    text_vertex.cc
     triangle_mesh.cc
   PUBLIC_DEPS graspd_core_common
   PRIVATE_DEPS graspd_core_io)

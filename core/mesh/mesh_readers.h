@@ -26,4 +26,11 @@ inline void AppendFan(const std::vector<std::uint32_t>& polygon,
   }
 }
 
+// Parses three finite coordinates from `rest` (the text after the keyword of
+// `line`) and appends them to mesh.vertices. INVALID_ARGUMENT naming `field`,
+// with `where` ("line N: ") and the expected `form` (e.g. "v x y z"), for a
+// missing or malformed number, a non-finite vertex or more than 2^32-1 vertices.
+MaybeError AppendTextVertex(std::string_view rest, std::string_view line, const char* form,
+                            const std::string& field, const std::string& where, TriangleMesh& mesh);
+
 }  // namespace graspd::mesh_internal

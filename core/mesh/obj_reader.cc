@@ -34,18 +34,7 @@ Result<TriangleMesh> ReadObjMesh(std::string_view bytes, const std::string& fiel
     std::string_view rest = line, key;
     if (!NextToken(rest, key) || key[0] == '#') continue;
     if (key == "v") {
-      Eigen::Vector3f p;
-      for (int axis = 0; axis < 3; ++axis) {
-        std::string_view token;
-        if (!NextToken(rest, token) || !ParseNumber(token, p[axis])) {
-          return InvalidArgument(field, where + "expected 'v x y z', found " + Quoted(line));
-        }
-      }
-      if (!p.allFinite()) return InvalidArgument(field, where + "non-finite vertex");
-      if (mesh.vertices.size() >= std::numeric_limits<std::uint32_t>::max()) {
-        return InvalidArgument(field, where + "too many vertices");
-      }
-      mesh.vertices.push_back(p);
+      if (MaybeError e = AppendTextVertex(rest, line, "v x y z", field, where, mesh)) return *e;
     } else if (key == "f") {
       polygon.clear();
       std::string_view token;

@@ -52,24 +52,7 @@ std::vector<std::uint32_t> PointKdTree::RadiusSearch(const Eigen::Vector3f& q, f
 }
 
 bool PointKdTree::AnyWithin(const Eigen::Vector3f& q, float radius) const {
-  if (nodes_.empty() || !(radius >= 0.0f)) return false;
-  const float r2 = radius * radius;
-  std::array<std::uint32_t, 64> stack;
-  std::size_t top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (BoxDistanceSquared(node, q) > r2) continue;
-    if (node.is_leaf()) {
-      for (std::uint32_t i = node.begin; i < node.end; ++i) {
-        if ((ordered_points_[i] - q).squaredNorm() <= r2) return true;
-      }
-      continue;
-    }
-    stack[top++] = node.left;
-    stack[top++] = node.right;
-  }
-  return false;
+  return !VisitInRadius(q, radius, [](std::uint32_t, float) { return false; });
 }
 
 }  // namespace graspd

@@ -48,6 +48,10 @@ class PointKdTree {
   }
 
  private:
+  // The one traversal behind every query: visit(original_index, squared_distance)
+  // returns false to stop the search early; returns false when it was stopped.
+  template <typename Visit>
+  bool VisitInRadius(const Eigen::Vector3f& q, float radius, Visit&& visit) const;
   std::uint32_t Build(std::uint32_t begin, std::uint32_t end, std::uint32_t leaf_size);
 
   std::vector<Node> nodes_;
@@ -56,8 +60,8 @@ class PointKdTree {
 };
 
 template <typename Visit>
-void PointKdTree::ForEachInRadius(const Eigen::Vector3f& q, float radius, Visit&& visit) const {
-  if (nodes_.empty() || !(radius >= 0.0f)) return;
+bool PointKdTree::VisitInRadius(const Eigen::Vector3f& q, float radius, Visit&& visit) const {
+  if (nodes_.empty() || !(radius >= 0.0f)) return true;
   const float r2 = radius * radius;
   // Median splits keep the depth <= log2(n) + 1 < 64.
   std::array<std::uint32_t, 64> stack;
@@ -69,13 +73,22 @@ void PointKdTree::ForEachInRadius(const Eigen::Vector3f& q, float radius, Visit&
     if (node.is_leaf()) {
       for (std::uint32_t i = node.begin; i < node.end; ++i) {
         const float d2 = (ordered_points_[i] - q).squaredNorm();
-        if (d2 <= r2) visit(ordered_indices_[i], d2);
+        if (d2 <= r2 && !visit(ordered_indices_[i], d2)) return false;
       }
       continue;
     }
     stack[top++] = node.left;
     stack[top++] = node.right;
   }
+  return true;
+}
+
+template <typename Visit>
+void PointKdTree::ForEachInRadius(const Eigen::Vector3f& q, float radius, Visit&& visit) const {
+  VisitInRadius(q, radius, [&](std::uint32_t i, float d2) {
+    visit(i, d2);
+    return true;
+  });
 }
 
 }  // namespace graspd

@@ -71,19 +71,10 @@ Result<TriangleMesh> ReadAsciiStl(std::string_view bytes, const std::string& fie
       facet.clear();
     } else if (key == "vertex") {
       if (!in_facet) return InvalidArgument(field, where + "'vertex' outside a facet");
-      Eigen::Vector3f p;
-      for (int axis = 0; axis < 3; ++axis) {
-        std::string_view token;
-        if (!NextToken(rest, token) || !ParseNumber(token, p[axis])) {
-          return InvalidArgument(field, where + "expected 'vertex x y z', found " + Quoted(line));
-        }
-      }
-      if (!p.allFinite()) return InvalidArgument(field, where + "non-finite vertex");
-      if (mesh.vertices.size() >= std::numeric_limits<std::uint32_t>::max()) {
-        return InvalidArgument(field, where + "too many vertices");
-      }
       facet.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
-      mesh.vertices.push_back(p);
+      if (MaybeError e = AppendTextVertex(rest, line, "vertex x y z", field, where, mesh)) {
+        return *e;
+      }
     } else if (key == "endfacet") {
       if (!in_facet || facet.size() < 3) {
         return InvalidArgument(field, where + "a facet needs at least 3 vertices");
