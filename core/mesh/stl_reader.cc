@@ -4,7 +4,6 @@
 // "solid". Facets keep their own three vertices (no welding).
 #include <cstdint>
 #include <cstring>
-#include <limits>
 
 #include "core/io/byte_order.h"
 #include "core/io/text_scan.h"
@@ -15,7 +14,6 @@ namespace {
 
 using io_internal::LineCursor;
 using io_internal::NextToken;
-using io_internal::ParseNumber;
 using io_internal::Quoted;
 
 constexpr std::size_t kHeaderBytes = 84;
