@@ -8,3 +8,8 @@ target_link_libraries(plan_bench PRIVATE graspd_core_planning graspd_core_io ${P
                       benchmark::benchmark)
 graspd_target_warnings(plan_bench)
 include(${CMAKE_CURRENT_SOURCE_DIR}/demonstration_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/detection_bench.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/segmentation_bench.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/antipodal_bench.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/generative_bench.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/pipeline_b_bench.cmake OPTIONAL)

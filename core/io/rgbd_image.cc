@@ -110,34 +110,11 @@ MaybeError CheckIntrinsics(const PinholeIntrinsics& k, const std::string& p) {
   return std::nullopt;
 }
 
-// p_CP = ((u - cx) z / fx, (v - cy) z / fy, z); `depth_m(row, u)` gives z.
-template <typename DepthOf>
-void BackProject(const PinholeIntrinsics& k, const Pixels& depth, DepthOf depth_m,
-                 PointCloud& cloud) {
-  std::vector<double> x_per_z(k.width_px);
-  for (std::uint32_t u = 0; u < k.width_px; ++u) x_per_z[u] = (u - k.cx_px) / k.fx_px;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::size_t i = 0;
-  for (std::uint32_t v = 0; v < k.height_px; ++v) {
-    const char* row = depth.Row(v);
-    const double y_per_z = (v - k.cy_px) / k.fy_px;
-    for (std::uint32_t u = 0; u < k.width_px; ++u, ++i) {
-      const double z = depth_m(row, u);
-      if (!(z > 0) || !std::isfinite(z)) {
-        cloud.points[i] = Eigen::Vector3f(nan, nan, nan);
-      } else {
-        cloud.points[i] = Eigen::Vector3f(static_cast<float>(x_per_z[u] * z),
-                                          static_cast<float>(y_per_z * z), static_cast<float>(z));
-      }
-    }
-  }
-}
-
 }  // namespace
 
-Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
-                               const PinholeIntrinsics& intrinsics,
-                               const std::string& field_prefix) {
+Result<RgbdImages> DecodeRgbd(const ImageView& depth, const ImageView* color,
+                              const PinholeIntrinsics& intrinsics,
+                              const std::string& field_prefix) {
   const std::string& p = field_prefix;
   if (MaybeError e = CheckIntrinsics(intrinsics, p + ".intrinsics")) return *e;
   const std::uint32_t w = intrinsics.width_px, h = intrinsics.height_px;
@@ -165,40 +142,82 @@ Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
     if (!c.ok()) return c.error();
   }
 
-  PointCloud cloud;
-  cloud.width = w;
-  cloud.height = h;
-  cloud.points.resize(std::size_t{w} * h);
-  if (float_depth) {
-    BackProject(
-        intrinsics, *d,
-        [](const char* row, std::uint32_t u) {
-          return static_cast<double>(io_internal::LoadLittle<float>(row + 4 * std::size_t{u}));
-        },
-        cloud);
-  } else {
-    const double scale = depth.depth_scale_m;
-    BackProject(
-        intrinsics, *d,
-        [scale](const char* row, std::uint32_t u) {
-          const std::uint16_t raw =
-              io_internal::LoadLittle<std::uint16_t>(row + 2 * std::size_t{u});
-          return raw == 0 ? 0.0 : raw * scale;
-        },
-        cloud);
-  }
-  if (color != nullptr) {
-    const bool bgr = !c->decoded.empty();  // OpenCV decodes to BGR
-    cloud.colors.resize(cloud.points.size());
-    std::size_t i = 0;
-    for (std::uint32_t v = 0; v < h; ++v) {
-      const auto* row = reinterpret_cast<const std::uint8_t*>(c->Row(v));
-      for (std::uint32_t u = 0; u < w; ++u, ++i, row += 3) {
-        cloud.colors[i] = bgr ? Rgb{row[2], row[1], row[0]} : Rgb{row[0], row[1], row[2]};
+  RgbdImages out;
+  out.intrinsics = intrinsics;
+  out.depth.width_px = w;
+  out.depth.height_px = h;
+  out.depth.depth_m.resize(std::size_t{w} * h);
+  float* z = out.depth.depth_m.data();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::uint32_t v = 0; v < h; ++v) {
+    const char* row = d->Row(v);
+    for (std::uint32_t u = 0; u < w; ++u, ++z) {
+      if (float_depth) {
+        const float m = io_internal::LoadLittle<float>(row + 4 * std::size_t{u});
+        *z = (m > 0 && std::isfinite(m)) ? m : nan;
+      } else {
+        const std::uint16_t raw = io_internal::LoadLittle<std::uint16_t>(row + 2 * std::size_t{u});
+        *z = raw == 0 ? nan : static_cast<float>(raw * depth.depth_scale_m);
       }
     }
   }
+  if (color != nullptr) {
+    const bool bgr = !c->decoded.empty();  // OpenCV decodes to BGR
+    ColorImage img;
+    img.width_px = w;
+    img.height_px = h;
+    img.rgb.assign(std::size_t{w} * h * 3, 0);
+    std::uint8_t* dst = img.rgb.data();
+    for (std::uint32_t v = 0; v < h; ++v) {
+      const auto* row = reinterpret_cast<const std::uint8_t*>(c->Row(v));
+      for (std::uint32_t u = 0; u < w; ++u, row += 3, dst += 3) {
+        dst[0] = bgr ? row[2] : row[0];
+        dst[1] = row[1];
+        dst[2] = bgr ? row[0] : row[2];
+      }
+    }
+    out.color = std::move(img);
+  }
+  return out;
+}
+
+PointCloud BackProjectRgbd(const RgbdImages& images) {
+  const PinholeIntrinsics& k = images.intrinsics;
+  PointCloud cloud;
+  cloud.width = k.width_px;
+  cloud.height = k.height_px;
+  cloud.points.resize(std::size_t{k.width_px} * k.height_px);
+  std::vector<double> x_per_z(k.width_px);
+  for (std::uint32_t u = 0; u < k.width_px; ++u) x_per_z[u] = (u - k.cx_px) / k.fx_px;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::size_t i = 0;
+  for (std::uint32_t v = 0; v < k.height_px; ++v) {
+    const double y_per_z = (v - k.cy_px) / k.fy_px;
+    for (std::uint32_t u = 0; u < k.width_px; ++u, ++i) {
+      const double z = images.depth.depth_m[i];
+      cloud.points[i] = (z > 0 && std::isfinite(z))
+                            ? Eigen::Vector3f(static_cast<float>(x_per_z[u] * z),
+                                              static_cast<float>(y_per_z * z),
+                                              static_cast<float>(z))
+                            : Eigen::Vector3f(nan, nan, nan);
+    }
+  }
+  if (images.color) {
+    cloud.colors.resize(cloud.points.size());
+    const std::uint8_t* rgb = images.color->rgb.data();
+    for (std::size_t j = 0; j < cloud.colors.size(); ++j, rgb += 3) {
+      cloud.colors[j] = Rgb{rgb[0], rgb[1], rgb[2]};
+    }
+  }
   return cloud;
+}
+
+Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
+                               const PinholeIntrinsics& intrinsics,
+                               const std::string& field_prefix) {
+  Result<RgbdImages> images = DecodeRgbd(depth, color, intrinsics, field_prefix);
+  if (!images.ok()) return images.error();
+  return BackProjectRgbd(*images);
 }
 
 }  // namespace graspd

@@ -4,8 +4,10 @@
 // Thread-safe (no shared state).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/cloud/point_cloud.h"
 #include "core/common/result.h"
@@ -25,6 +27,32 @@ struct ImageView {
   std::string_view data;         // not owned
   double depth_scale_m = 0.001;  // metres per unit for 16-bit depth
 };
+
+// Decoded images: colour as RGB8 row-major, depth as metres row-major (0 or
+// NaN = no return). Both have the intrinsics' size.
+struct ColorImage {
+  std::uint32_t width_px = 0, height_px = 0;
+  std::vector<std::uint8_t> rgb;  // width_px * height_px * 3 bytes
+};
+struct DepthImage {
+  std::uint32_t width_px = 0, height_px = 0;
+  std::vector<float> depth_m;  // width_px * height_px values
+  float at(std::uint32_t u, std::uint32_t v) const { return depth_m[std::size_t{v} * width_px + u]; }
+};
+struct RgbdImages {
+  DepthImage depth;
+  std::optional<ColorImage> color;
+  PinholeIntrinsics intrinsics;
+};
+
+// Validates and decodes as RgbdToCloud does (same errors, same field names)
+// without back-projecting.
+Result<RgbdImages> DecodeRgbd(const ImageView& depth, const ImageView* color,
+                              const PinholeIntrinsics& intrinsics,
+                              const std::string& field_prefix = "rgbd");
+
+// The organized camera-frame cloud of decoded images (colours when present).
+PointCloud BackProjectRgbd(const RgbdImages& images);
 
 // Back-projects every pixel: p_CP = ((u - cx) z / fx, (v - cy) z / fy, z); a
 // zero, NaN or negative depth gives a NaN point. PNG depth must be 16-bit

@@ -13,6 +13,7 @@
 #include "core/cloud/point_cloud.h"
 #include "core/common/geometry.h"
 #include "core/common/result.h"
+#include "core/common/stage_timing.h"
 #include "core/common/stop_token.h"
 #include "core/grasp/grasp.h"
 #include "core/grasp/gripper.h"
@@ -56,11 +57,6 @@ struct DetectedObject {
   std::size_t point_count = 0;  // downsampled points in the cluster
   std::string segmentation = "euclidean_cluster";
   std::string no_grasp_reason;  // non-empty when the rule gave no grasp
-};
-
-struct StageTiming {
-  std::string stage;
-  double ms = 0.0;
 };
 
 struct PlanResult {
