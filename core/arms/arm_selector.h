@@ -3,7 +3,9 @@
 // arm whose hand is closest to the mean of the grasp positions; if it cannot
 // reach (its reachability test fails for every grasp), the other(s) in order of
 // hand distance; if none can, no arm, with each arm's reason. Frames: world W.
-// Thread-safe if the reachability tests are.
+// A grasp with a non-finite pose is unreachable for every arm (and left out of
+// the mean); an arm without a reachability test reaches nothing. Thread-safe
+// if the reachability tests are.
 
 #include <functional>
 #include <optional>
@@ -15,7 +17,8 @@
 
 namespace graspd {
 
-// Whether an arm can place its hand at grasp pose X_WG; on false, `why` says why.
+// Whether an arm can place its hand at grasp pose X_WG; on false, `why` (when
+// not null) says why.
 using ReachabilityTest = std::function<bool(const Pose& X_WG, std::string* why)>;
 
 // A ball of `radius_m` around `center_W` (e.g. the arm's base) in which grasp
@@ -35,11 +38,11 @@ struct ArmAttempt {
   std::string arm;
   double hand_distance_m = 0.0;  // hand to the mean grasp position
   bool reachable = false;
-  std::string reason;  // why not, when not
+  std::string reason;  // why not, when not: the best-ranked grasp's reason
 };
 
 struct ArmChoice {
-  std::optional<std::size_t> arm_index;  // into the arms given; empty when none can
+  std::optional<std::size_t> arm_index;    // into the arms given; empty when none can
   std::optional<std::size_t> grasp_index;  // the best-ranked grasp that arm reaches
   std::vector<ArmAttempt> attempts;        // in the order tried
   std::string reason;                      // when no arm can: every arm's reason

@@ -1,1 +1,2 @@
 # Tests of core/arms.
+graspd_test(arm_selector_test SOURCES arm_selector_test.cc DEPS graspd_core_arms)
