@@ -4,9 +4,19 @@
 // comes in, in the world frame W; the tracker averages the last N seen grasps
 // (N = far_window while the camera is farther than near_distance_m from the
 // table, near_window once within it) and declares LOST when the target was
-// seen in fewer than min_seen of the last seen_window frames. Orientation
-// averaging respects the parallel jaw's symmetry (a rotation by pi about the
-// approach axis is the same grasp). Not thread-safe: one tracker per stream.
+// seen in fewer than min_seen of the last seen_window frames; it recovers to
+// TRACKING as soon as min_seen of the last seen_window frames saw it again.
+// Entering LOST forgets the earlier sightings (they say where the target was),
+// so the average after a recovery holds new sightings only.
+//
+// The average: position and opening are arithmetic means, score the mean
+// score; orientation is the quaternion average (Markley: the dominant
+// eigenvector of sum q q^T, so quaternion signs do not matter) after each
+// sighting is turned by pi about its approach axis z when its closing axis x
+// opposes the latest sighting's (a parallel jaw's symmetry: the same grasp).
+// The other fields (force, approach, object, planner) are the latest
+// sighting's; image_grasp is cleared (it drew one frame, not the average).
+// Not thread-safe: one tracker per stream.
 
 #include <cstddef>
 #include <memory>
@@ -34,7 +44,8 @@ const char* TrackStateName(TrackState state);  // "acquiring", "tracking", "lost
 
 struct TrackedFrame {
   std::optional<Grasp> best_grasp_W;  // empty: target not seen in this frame
-  // Camera distance to the table (support plane), when known; NaN = unknown (far).
+  // Camera distance to the table (support plane), when known; NaN or
+  // infinity = unknown (far). Near when < near_distance_m.
   double camera_to_table_m = 0.0;
   double time_s = 0.0;
 };
@@ -55,7 +66,10 @@ class GraspTracker {
   GraspTracker(GraspTracker&&) noexcept;
   GraspTracker& operator=(GraspTracker&&) noexcept;
   // INVALID_ARGUMENT naming "frame.time_s" for time going backwards or
-  // non-finite, or "frame.best_grasp" for a non-finite pose.
+  // non-finite, "frame.camera_to_table_m" for a negative distance,
+  // "frame.best_grasp" for a pose that is not a finite rotation + translation
+  // or a non-finite opening, or "config.<member>" for an invalid config. A
+  // rejected frame changes nothing.
   Result<TrackUpdate> Add(const TrackedFrame& frame);
   void Reset();
 
@@ -65,7 +79,8 @@ class GraspTracker {
   std::unique_ptr<State> state_;
 };
 
-// INVALID_ARGUMENT naming the member for windows < 1 or min_seen > seen_window.
+// INVALID_ARGUMENT naming the member for windows < 1, min_seen < 1,
+// min_seen > seen_window or a negative / non-finite near_distance_m.
 MaybeError ValidateGraspTrackerConfig(const GraspTrackerConfig& config);
 
 }  // namespace graspd
