@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
 graspd_library(graspd_core_detection
   SOURCES
     labelled_cloud.cc
-    names_file.cc
+    model_files.cc
     object_detector.cc
     yolo_output_decoder.cc
   PUBLIC_DEPS graspd_core_common graspd_core_io

@@ -14,7 +14,7 @@
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/detection/names_file.h"
+#include "core/detection/model_files.h"
 #include "core/detection/yolo_output_decoder.h"
 
 namespace graspd {
@@ -96,6 +96,18 @@ bool AsYoloRows(const cv::Mat& out, YoloRows& rows) {
   return rows.cols >= 6;
 }
 
+// Weight floats held by the loaded layers; region (YOLO) layers keep their
+// anchors as a blob, which the .weights file does not hold.
+std::uint64_t LayerWeightBytes(const cv::dnn::Net& net) {
+  std::uint64_t floats = 0;
+  for (const std::string& name : net.getLayerNames()) {
+    const cv::Ptr<cv::dnn::Layer> layer = net.getLayer(net.getLayerId(name));
+    if (layer->type == "Region") continue;
+    for (const cv::Mat& blob : layer->blobs) floats += blob.total();
+  }
+  return floats * sizeof(float);
+}
+
 // Runs the network on a blob; cv::Exception is the caller's to catch.
 std::vector<cv::Mat> Forward(cv::dnn::Net& net, const std::vector<std::string>& output_names,
                              const cv::Mat& blob) {
@@ -161,11 +173,30 @@ Result<std::unique_ptr<ObjectDetector>> ObjectDetector::Load(const DetectorConfi
                      : cv::dnn::readNetFromDarknet(config.config_path, config.model_path);
   } catch (const cv::Exception& e) {
     return Precondition("detector.model_path",
-                        "OpenCV cannot load '" + config.model_path + "': " + e.err);
+                        "OpenCV cannot load '" + config.model_path +
+                            "' (corrupt, or not a model of this kind): " + e.err);
   }
   if (impl->net.empty()) {
     return Precondition("detector.model_path",
                         "OpenCV loaded an empty network from '" + config.model_path + "'");
+  }
+  if (!onnx) {
+    auto payload =
+        detection_internal::ReadDarknetPayloadBytes(config.model_path, "detector.model_path");
+    if (!payload.ok()) return payload.error();
+    std::uint64_t needed = 0;
+    try {
+      needed = LayerWeightBytes(impl->net);
+    } catch (const cv::Exception& e) {
+      return Precondition("detector.model_path", std::string("cannot inspect layers: ") + e.err);
+    }
+    if (*payload != needed) {
+      return Precondition("detector.model_path",
+                          "'" + config.model_path + "' holds " + std::to_string(*payload) +
+                              " bytes of weights but the layers of '" + config.config_path +
+                              "' need " + std::to_string(needed) +
+                              " (truncated, or weights of another .cfg)");
+    }
   }
   if (config.threads > 0) cv::setNumThreads(config.threads);  // process-wide (documented)
 
@@ -184,7 +215,7 @@ Result<std::unique_ptr<ObjectDetector>> ObjectDetector::Load(const DetectorConfi
                         "'" + config.model_path + "' does not run on a 1x3x" +
                             std::to_string(impl->config.input_height_px) + "x" +
                             std::to_string(impl->config.input_width_px) +
-                            " RGB input (not an image detector?): " + e.err);
+                            " RGB image, so it is not a YOLO detector: " + e.err);
   }
   if (outs.empty()) return Precondition("detector.model_path", "the network has no outputs");
   for (std::size_t i = 0; i < outs.size(); ++i) {

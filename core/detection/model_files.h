@@ -1,7 +1,9 @@
 #pragma once
-// Class-name files and darknet .cfg fields the detector needs at load time.
+// The detector's model files read without OpenCV: class names, the darknet
+// .cfg's input size, the darknet .weights header.
 // Internal to core/detection. Thread-safe (no shared state).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,5 +26,13 @@ struct DarknetInputSize {
 // FAILED_PRECONDITION naming `field` when the file cannot be read or its
 // [net] section lacks a positive width or height.
 Result<DarknetInputSize> ReadDarknetInputSize(const std::string& path, const std::string& field);
+
+// Bytes of weight data in a darknet .weights file: its size less the header
+// (major, minor, revision as int32, then images seen as uint64 from format 0.2
+// on, else uint32). OpenCV 4.6 reads past the end of a truncated file without
+// complaint, so the loader compares this with what the layers hold.
+// FAILED_PRECONDITION naming `field` when the file cannot be read or is
+// shorter than its header.
+Result<std::uint64_t> ReadDarknetPayloadBytes(const std::string& path, const std::string& field);
 
 }  // namespace graspd::detection_internal

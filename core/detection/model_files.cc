@@ -1,7 +1,10 @@
-// Text parsing for class-name files and the [net] section of darknet .cfg files.
-#include "core/detection/names_file.h"
+// Class-name files, the [net] section of darknet .cfg files and the header of
+// darknet .weights files.
+#include "core/detection/model_files.h"
 
+#include <array>
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <string_view>
 
@@ -85,6 +88,26 @@ Result<DarknetInputSize> ReadDarknetInputSize(const std::string& path, const std
     return Precondition(field, "no [net] width and height in darknet config '" + path + "'");
   }
   return size;
+}
+
+Result<std::uint64_t> ReadDarknetPayloadBytes(const std::string& path, const std::string& field) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return Precondition(field, "cannot read darknet weights '" + path + "'");
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  std::array<std::int32_t, 3> version{};
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(version.data()), sizeof(version))) {
+    return Precondition(field, "darknet weights '" + path + "' are shorter than their header");
+  }
+  const auto [major, minor, revision] = version;
+  (void)revision;
+  // The rule darknet (and OpenCV's importer) use for the width of `seen`.
+  const bool wide_seen = major * 10 + minor >= 2 && major < 1000 && minor < 1000;
+  const std::uint64_t header = sizeof(version) + (wide_seen ? 8u : 4u);
+  if (size < header) {
+    return Precondition(field, "darknet weights '" + path + "' are shorter than their header");
+  }
+  return size - header;
 }
 
 }  // namespace graspd::detection_internal
