@@ -25,16 +25,21 @@
 namespace graspd {
 
 struct AntipodalSamplerConfig {
-  int num_samples = 200;         // surface points tried as grasp centres
-  int num_orientations = 8;      // hand rotations about the surface normal
-  int num_depths = 3;            // approach depths per orientation
-  double voxel_size_m = 0.003;   // object and scene downsampled first; 0 = off
+  int num_samples = 200;        // surface points tried as grasp centres
+  int num_orientations = 8;     // hand rotations about the surface normal, over [0°, 180°)
+  int num_depths = 3;           // approach depths per orientation
+  double voxel_size_m = 0.003;  // object and scene downsampled first; 0 = off
   double normal_radius_m = 0.01;
   double friction_coefficient = 0.5;  // friction cone half-angle = atan(mu)
   int min_points_in_closing_region = 10;
   double support_clearance_m = 0.005;  // fingers must stay this far above the plane
   std::size_t max_grasps = 32;         // after ranking
   std::uint64_t seed = 7;
+  // Refinements beyond the first sketch of this header:
+  double palm_depth_m = 0.02;       // palm box behind the fingers, along the approach
+  int max_collision_points = 1;     // scene points tolerated in finger and palm boxes (noise)
+  double dedupe_distance_m = 0.01;  // grasps closer than this ...
+  double dedupe_angle_deg = 15.0;   // ... and within this rotation are duplicates
 };
 
 struct AntipodalRequest {
@@ -43,11 +48,11 @@ struct AntipodalRequest {
   std::optional<Plane> support_plane_F;
   Gripper gripper;
   Eigen::Vector3d sensor_origin_F = Eigen::Vector3d::Zero();  // approaches favour facing it
-  std::uint32_t object_id = 0;                                 // copied into each grasp
+  std::uint32_t object_id = 0;                                // copied into each grasp
 };
 
 struct AntipodalResult {
-  std::vector<Grasp> grasps;  // ranked, best first; planner = "antipodal"
+  std::vector<Grasp> grasps;   // ranked, best first; planner = "antipodal"
   std::size_t candidates = 0;  // hands evaluated
   std::size_t rejected_collision = 0;
   std::size_t rejected_support = 0;
