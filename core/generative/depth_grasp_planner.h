@@ -31,15 +31,20 @@ struct DepthPlanRequest {
   // is cropped to it only when crop_to_target is set).
   std::optional<ImageBox> target_box;
   bool crop_to_target = false;
-  // Without a target: the square crop the network sees, centred here (pixels);
-  // std::nullopt = the image centre.
+  // Without a target: the square crop the planner sees, centred here (pixels,
+  // x = column); std::nullopt = the image centre. The crop is shifted to lie
+  // inside the image (the usual Cornell protocol).
   std::optional<Eigen::Vector2d> crop_center_px;
-  std::size_t max_grasps = 16;
-  Gripper gripper;  // grasps wider than max_opening_m are dropped
+  // Side of that crop in original pixels; the network resizes it to its input
+  // size. 0 = the network's input size; for the analytic planner 0 = the whole
+  // image when crop_center_px is unset, else 224.
+  int crop_size_px = 0;
+  std::size_t max_grasps = 16;  // 0 = 16
+  Gripper gripper;              // grasps wider than max_opening_m are dropped
 };
 
 struct DepthPlanResult {
-  std::vector<Grasp> grasps_C;  // ranked, best first; image_grasp always set; frame C
+  std::vector<Grasp> grasps_C;       // ranked, best first; image_grasp always set; frame C
   std::vector<StageTiming> timings;  // preprocess, forward (or maps), peaks, lift
   std::string reason;                // why there are none, when there are none
 };
@@ -49,8 +54,10 @@ class DepthGraspPlanner {
   virtual ~DepthGraspPlanner() = default;
   virtual const std::string& name() const = 0;  // "generative:<model>" or "analytic_depth"
   // INVALID_ARGUMENT naming "rgbd.depth" / "rgbd.color" / "target.image_box" for
-  // a missing or wrongly sized image, all-zero depth, depth outside a plausible
-  // range (e.g. millimetres declared as metres), a box outside the image.
+  // a missing or wrongly sized image (depth vs intrinsics, colour vs depth),
+  // all-zero depth, depth outside a plausible range (median of the valid pixels
+  // above 20 m: millimetres declared as metres), a box outside the image;
+  // "crop_size_px" when negative; "gripper.<member>" for an unusable gripper.
   // DEADLINE_EXCEEDED / CANCELLED from `stop` between stages.
   virtual Result<DepthPlanResult> Plan(const DepthPlanRequest& request,
                                        const StopToken& stop = {}) const = 0;
@@ -64,7 +71,10 @@ struct GenerativeModelSpec {
 
 // FAILED_PRECONDITION naming "generative.model_dir" / "generative.card_path"
 // for a missing or corrupt model or card, or a model whose inputs / outputs do
-// not match its card.
+// not match its card (checked by a forward pass at load; the message names the
+// card key, e.g. "outputs.quality"). INVALID_ARGUMENT naming
+// "generative.threads" for threads < 1. The forward pass sets OpenCV's
+// process-wide thread count (cv::setNumThreads) to spec.threads while it runs.
 Result<std::unique_ptr<DepthGraspPlanner>> LoadGenerativePlanner(const GenerativeModelSpec& spec);
 
 // The network-free planner.
