@@ -9,6 +9,7 @@ graspd_library(graspd_core_generative
   SOURCES
     analytic_depth_planner.cc
     analytic_maps.cc
+    cornell_eval.cc
     cornell_sample.cc
     depth_checks.cc
     depth_cv.cc

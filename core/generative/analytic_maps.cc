@@ -13,55 +13,87 @@ namespace {
 
 constexpr std::uint8_t kBackground = 0, kObject = 1, kOutside = 2;
 
-struct PlaneUv {
-  double a = 0, b = 0, c = 0;  // z = a u + b v + c
+// The support's inverse depth as a quadratic in the pixel (a plane seen by a
+// pinhole camera is linear in it; the quadratic terms absorb lens and sensor
+// distortion). Coordinates are scaled by 1/scale for conditioning.
+struct SupportSurface {
+  cv::Vec6d k{0, 0, 0, 0, 0, 0};  // 1/z = k·(1, u, v, u², uv, v²)
+  double scale = 1;
+  static cv::Vec6d Terms(double u, double v, double scale) {
+    const double x = u / scale, y = v / scale;
+    return cv::Vec6d(1, x, y, x * x, x * y, y * y);
+  }
+  double DepthAt(double u, double v) const {
+    const double w = k.dot(Terms(u, v, scale));
+    return w > 1e-9 ? 1.0 / w : 1e9;
+  }
 };
 
-// The supporting plane: of the RANSAC hypotheses, the one with the most
-// inliers and the fewest points behind it (a table has nothing behind it).
-PlaneUv FitSupportPlane(const cv::Mat& depth_m, double tolerance_m) {
-  struct Sample {
-    double u, v, z;
-  };
+struct Sample {
+  double u, v, z;
+};
+
+// Least squares over the samples within tolerance of `s` (the support only).
+SupportSurface Refit(const std::vector<Sample>& samples, const SupportSurface& s,
+                     double tolerance_m, bool quadratic) {
+  cv::Matx66d ata = cv::Matx66d::zeros();
+  cv::Vec6d atb(0, 0, 0, 0, 0, 0);
+  int n = 0;
+  for (const Sample& p : samples) {
+    if (std::abs(p.z - s.DepthAt(p.u, p.v)) >= tolerance_m) continue;
+    cv::Vec6d t = SupportSurface::Terms(p.u, p.v, s.scale);
+    if (!quadratic) t[3] = t[4] = t[5] = 0;
+    ata += t * t.t();
+    atb += t * (1 / p.z);
+    ++n;
+  }
+  if (!quadratic) ata(3, 3) = ata(4, 4) = ata(5, 5) = 1;
+  SupportSurface out = s;
+  cv::Vec6d k;
+  if (n >= 12 && cv::solve(ata, atb, k, cv::DECOMP_SVD)) out.k = k;
+  return out;
+}
+
+// The support: of the RANSAC planes, the one with the most inliers and the
+// fewest points behind it (a table has nothing behind it), then refined.
+SupportSurface FitSupport(const cv::Mat& depth_m, double tolerance_m) {
   std::vector<Sample> samples;
   for (int v = 0; v < depth_m.rows; v += 4) {
-    for (int u = 0; u < depth_m.cols; u += 4)
-      samples.push_back({double(u), double(v), depth_m.at<float>(v, u)});
+    for (int u = 0; u < depth_m.cols; u += 4) {
+      const double z = depth_m.at<float>(v, u);
+      if (z > 0) samples.push_back({double(u), double(v), z});
+    }
   }
-  PlaneUv best{0, 0, 0};
+  SupportSurface best;
+  best.scale = std::max(1, std::max(depth_m.cols, depth_m.rows));
   if (samples.size() < 3) return best;
   std::mt19937 rng(7);
   std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1);
   double best_score = -1e18;
   for (int it = 0; it < 200; ++it) {
     const Sample &p = samples[pick(rng)], &q = samples[pick(rng)], &r = samples[pick(rng)];
-    const cv::Matx33d m(p.u, p.v, 1, q.u, q.v, 1, r.u, r.v, 1);
-    if (std::abs(cv::determinant(m)) < 1e-6) continue;
-    const cv::Vec3d abc = m.inv() * cv::Vec3d(p.z, q.z, r.z);
+    const double sc = best.scale;
+    const cv::Matx33d m(1, p.u / sc, p.v / sc, 1, q.u / sc, q.v / sc, 1, r.u / sc, r.v / sc);
+    if (std::abs(cv::determinant(m)) < 1e-9) continue;
+    const cv::Vec3d abc = m.inv() * cv::Vec3d(1 / p.z, 1 / q.z, 1 / r.z);
+    SupportSurface plane = best;
+    plane.k = cv::Vec6d(abc[0], abc[1], abc[2], 0, 0, 0);
     double score = 0;
     for (const Sample& s : samples) {
-      const double res = s.z - (abc[0] * s.u + abc[1] * s.v + abc[2]);
-      if (std::abs(res) < tolerance_m)
+      const double res = s.z - plane.DepthAt(s.u, s.v);
+      if (std::abs(res) < tolerance_m) {
         score += 1;
-      else if (res > 3 * tolerance_m)
+      } else if (res > 3 * tolerance_m) {
         score -= 4;
+      }
     }
     if (score > best_score) {
       best_score = score;
-      best = {abc[0], abc[1], abc[2]};
+      best = plane;
     }
   }
-  // Least squares over the inliers.
-  cv::Matx33d ata = cv::Matx33d::zeros();
-  cv::Vec3d atb(0, 0, 0);
-  for (const Sample& s : samples) {
-    if (std::abs(s.z - (best.a * s.u + best.b * s.v + best.c)) >= tolerance_m) continue;
-    const cv::Vec3d row(s.u, s.v, 1);
-    ata += row * row.t();
-    atb += row * s.z;
-  }
-  cv::Vec3d abc;
-  if (cv::solve(ata, atb, abc, cv::DECOMP_CHOLESKY)) best = {abc[0], abc[1], abc[2]};
+  best = Refit(samples, best, tolerance_m, false);
+  for (int round = 0; round < 3; ++round) best = Refit(samples, best, 1.5 * tolerance_m, true);
   return best;
 }
 
@@ -140,12 +172,12 @@ AnalyticMaps ComputeAnalyticMaps(const cv::Mat& depth_m, const AnalyticMapOption
   AnalyticMaps maps;
   cv::Mat smooth;
   cv::medianBlur(depth_m, smooth, 5);
-  const PlaneUv plane = FitSupportPlane(smooth, o.plane_tolerance_m);
+  const SupportSurface plane = FitSupport(smooth, o.plane_tolerance_m);
   maps.height_m = cv::Mat(depth_m.size(), CV_32F);
   for (int v = 0; v < depth_m.rows; ++v) {
     for (int u = 0; u < depth_m.cols; ++u) {
       maps.height_m.at<float>(v, u) =
-          static_cast<float>(plane.a * u + plane.b * v + plane.c - smooth.at<float>(v, u));
+          static_cast<float>(plane.DepthAt(u, v) - smooth.at<float>(v, u));
     }
   }
   maps.object_mask = ObjectMask(maps.height_m, o);
