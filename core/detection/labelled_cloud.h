@@ -16,7 +16,7 @@ namespace graspd {
 struct LabelledCloud {
   std::uint32_t id = 0;  // 1-based, in detection order
   Detection detection;
-  PointCloud cloud;  // unorganized, finite points of the box, colours kept, same frame
+  PointCloud cloud;  // unorganized, finite points of the box, colours and normals kept, same frame
   std::vector<std::uint32_t> pixel_indices;  // v * width + u of each point
 };
 

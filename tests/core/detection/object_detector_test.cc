@@ -400,6 +400,89 @@ TEST(ObjectDetectorTest, OnnxNetworkThatIsNotADetectorIsFailedPrecondition) {
   EXPECT_NE(d.error().message.find(onnx.string()), std::string::npos);
 }
 
+// Protobuf wire format, just enough for a one-node ONNX model.
+std::string Varint(std::uint64_t v) {
+  std::string out;
+  do {
+    out.push_back(static_cast<char>((v & 0x7f) | (v > 0x7f ? 0x80 : 0)));
+    v >>= 7;
+  } while (v != 0);
+  return out;
+}
+std::string IntField(int field, std::uint64_t v) {
+  return Varint(static_cast<std::uint64_t>(field) << 3) + Varint(v);
+}
+std::string BytesField(int field, const std::string& bytes) {
+  return Varint((static_cast<std::uint64_t>(field) << 3) | 2) + Varint(bytes.size()) + bytes;
+}
+std::string FloatTensorInfo(const std::string& name, const std::vector<int>& dims) {
+  std::string shape;
+  for (const int d : dims) shape += BytesField(1, IntField(1, static_cast<std::uint64_t>(d)));
+  const std::string tensor = IntField(1, 1) + BytesField(2, shape);  // FLOAT, shape
+  return BytesField(1, name) + BytesField(2, BytesField(1, tensor));
+}
+// ONNX model y = Relu(x) on a 1x3x320x320 input: runs on an image, but its
+// output is an image too, not YOLO rows.
+std::string ReluOnnxModel() {
+  const std::string node = BytesField(1, "x") + BytesField(2, "y") + BytesField(4, "Relu");
+  const std::string graph = BytesField(1, node) + BytesField(2, "relu") +
+                            BytesField(11, FloatTensorInfo("x", {1, 3, 320, 320})) +
+                            BytesField(12, FloatTensorInfo("y", {1, 3, 320, 320}));
+  return IntField(1, 7) + BytesField(7, graph) + BytesField(8, IntField(2, 11));
+}
+
+TEST(ObjectDetectorTest, OnnxNetworkWhoseOutputIsNotYoloRowsIsFailedPrecondition) {
+  REQUIRE_DETECTOR_DATA();
+  const TempDir dir;
+  DetectorConfig c;
+  c.model_path = dir.Write("relu.onnx", ReluOnnxModel());
+  c.names_path = Xl().names_path;
+  ExpectLoadError(c, ErrorCode::kFailedPrecondition, "detector.model_path",
+                  "has shape 1x3x320x320; a YOLO detector outputs float rows");
+}
+
+// ONNX model y = Reshape(x, [1, -1, 6]): every 6 input values become one
+// YOLO row (cx, cy, w, h, objectness, one class) in network fractions, so a
+// uniform image gives identical rows with a known box and confidence.
+std::string ReshapeOnnxModel() {
+  std::string shape_values;
+  for (const std::int64_t v : {std::int64_t{1}, std::int64_t{-1}, std::int64_t{6}}) {
+    shape_values += Varint(static_cast<std::uint64_t>(v));
+  }
+  const std::string shape = IntField(1, 3) + IntField(2, 7) /* INT64 */ +
+                            BytesField(7, shape_values) + BytesField(8, "shape");
+  const std::string node =
+      BytesField(1, "x") + BytesField(1, "shape") + BytesField(2, "y") + BytesField(4, "Reshape");
+  const std::string graph = BytesField(1, node) + BytesField(2, "rows") + BytesField(5, shape) +
+                            BytesField(11, FloatTensorInfo("x", {1, 3, 320, 320})) +
+                            BytesField(12, FloatTensorInfo("y", {1, 51200, 6}));
+  return IntField(1, 7) + BytesField(7, graph) + BytesField(8, IntField(2, 11));
+}
+
+TEST(ObjectDetectorTest, OnnxRowsAreDecodedWithObjectnessTimesClassScore) {
+  const TempDir dir;
+  DetectorConfig c;
+  c.model_path = dir.Write("rows.onnx", ReshapeOnnxModel());
+  c.names_path = dir.Write("one.names", "thing\n");
+  const auto detector = MustLoad(c);
+  ASSERT_NE(detector, nullptr);
+  EXPECT_EQ(detector->config().input_width_px, 320);  // the ONNX default
+  // Every value 204/255 = 0.8: box centre and size 0.8 of the network input
+  // (x 128..384 px, clipped to 320), confidence 0.8 x 0.8 = 0.64.
+  const ColorImage image{64, 48, std::vector<std::uint8_t>(64 * 48 * 3, 204)};
+  const auto ds = MustDetect(*detector, image);
+  ASSERT_EQ(ds.size(), 1u) << Describe(ds);  // 51200 identical rows, NMS keeps one
+  EXPECT_EQ(ds[0].label, "thing");
+  EXPECT_NEAR(ds[0].confidence, 0.64f, 1e-5f);
+  EXPECT_EQ(ds[0].box.x, 25);  // 128 / 5
+  EXPECT_EQ(ds[0].box.y, 19);  // 128 / (320 / 48)
+  EXPECT_EQ(ds[0].box.x + ds[0].box.width, 64);
+  EXPECT_EQ(ds[0].box.y + ds[0].box.height, 48);
+
+  c.names_path = Xl().names_path;  // 80 names for a 1-class output
+  ExpectLoadError(c, ErrorCode::kFailedPrecondition, "detector.names_path", "1 classes");
+}
+
 TEST(ObjectDetectorTest, OutOfRangeSettingsAreInvalidArgument) {
   DetectorConfig c = Xl();  // the numbers are checked before any file
   c.confidence_threshold = 1.5f;
