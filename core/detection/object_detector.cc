@@ -117,6 +117,49 @@ std::vector<cv::Mat> Forward(cv::dnn::Net& net, const std::vector<std::string>& 
   return outs;
 }
 
+// OpenCV 4.6 reads a truncated (or another .cfg's) darknet weights file
+// without complaint; the layers' weight count must match the file's payload.
+MaybeError CheckDarknetWeightsSize(const cv::dnn::Net& net, const DetectorConfig& config) {
+  auto payload =
+      detection_internal::ReadDarknetPayloadBytes(config.model_path, "detector.model_path");
+  if (!payload.ok()) return payload.error();
+  std::uint64_t needed = 0;
+  try {
+    needed = LayerWeightBytes(net);
+  } catch (const cv::Exception& e) {
+    return Precondition("detector.model_path", std::string("cannot inspect layers: ") + e.err);
+  }
+  if (*payload == needed) return std::nullopt;
+  return Precondition("detector.model_path",
+                      "'" + config.model_path + "' holds " + std::to_string(*payload) +
+                          " bytes of weights but the layers of '" + config.config_path + "' need " +
+                          std::to_string(needed) + " (truncated, or weights of another .cfg)");
+}
+
+// Every output must be YOLO rows with one class column per name.
+MaybeError CheckYoloOutputs(const std::vector<cv::Mat>& outs,
+                            const std::vector<std::string>& output_names, std::size_t names,
+                            const DetectorConfig& config) {
+  if (outs.empty()) return Precondition("detector.model_path", "the network has no outputs");
+  for (std::size_t i = 0; i < outs.size(); ++i) {
+    YoloRows rows;
+    const std::string name = i < output_names.size() ? output_names[i] : "?";
+    if (!AsYoloRows(outs[i], rows)) {
+      return Precondition("detector.model_path",
+                          "output '" + name + "' has shape " + ShapeOf(outs[i]) +
+                              "; a YOLO detector outputs float rows N x (5 + classes)");
+    }
+    const auto classes = static_cast<std::size_t>(rows.cols - 5);
+    if (classes != names) {
+      return Precondition("detector.names_path", std::to_string(names) + " class names in '" +
+                                                     config.names_path + "' but output '" + name +
+                                                     "' has " + std::to_string(classes) +
+                                                     " classes");
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 struct ObjectDetector::Impl {
@@ -181,22 +224,7 @@ Result<std::unique_ptr<ObjectDetector>> ObjectDetector::Load(const DetectorConfi
                         "OpenCV loaded an empty network from '" + config.model_path + "'");
   }
   if (!onnx) {
-    auto payload =
-        detection_internal::ReadDarknetPayloadBytes(config.model_path, "detector.model_path");
-    if (!payload.ok()) return payload.error();
-    std::uint64_t needed = 0;
-    try {
-      needed = LayerWeightBytes(impl->net);
-    } catch (const cv::Exception& e) {
-      return Precondition("detector.model_path", std::string("cannot inspect layers: ") + e.err);
-    }
-    if (*payload != needed) {
-      return Precondition("detector.model_path",
-                          "'" + config.model_path + "' holds " + std::to_string(*payload) +
-                              " bytes of weights but the layers of '" + config.config_path +
-                              "' need " + std::to_string(needed) +
-                              " (truncated, or weights of another .cfg)");
-    }
+    if (auto e = CheckDarknetWeightsSize(impl->net, config)) return *e;
   }
   if (config.threads > 0) cv::setNumThreads(config.threads);  // process-wide (documented)
 
@@ -217,23 +245,7 @@ Result<std::unique_ptr<ObjectDetector>> ObjectDetector::Load(const DetectorConfi
                             std::to_string(impl->config.input_width_px) +
                             " RGB image, so it is not a YOLO detector: " + e.err);
   }
-  if (outs.empty()) return Precondition("detector.model_path", "the network has no outputs");
-  for (std::size_t i = 0; i < outs.size(); ++i) {
-    YoloRows rows;
-    const std::string name = i < impl->output_names.size() ? impl->output_names[i] : "?";
-    if (!AsYoloRows(outs[i], rows)) {
-      return Precondition("detector.model_path",
-                          "output '" + name + "' has shape " + ShapeOf(outs[i]) +
-                              "; a YOLO detector outputs float rows N x (5 + classes)");
-    }
-    const auto classes = static_cast<std::size_t>(rows.cols - 5);
-    if (classes != impl->names.size()) {
-      return Precondition("detector.names_path", std::to_string(impl->names.size()) +
-                                                     " class names in '" + config.names_path +
-                                                     "' but output '" + name + "' has " +
-                                                     std::to_string(classes) + " classes");
-    }
-  }
+  if (auto e = CheckYoloOutputs(outs, impl->output_names, impl->names.size(), config)) return *e;
   return std::unique_ptr<ObjectDetector>(new ObjectDetector(std::move(impl)));
 }
 
