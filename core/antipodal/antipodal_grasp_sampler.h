@@ -37,7 +37,7 @@ struct AntipodalSamplerConfig {
   std::uint64_t seed = 7;
   // Refinements beyond the first sketch of this header:
   double palm_depth_m = 0.02;       // palm box behind the fingers, along the approach
-  int max_collision_points = 1;     // scene points tolerated in finger and palm boxes (noise)
+  int max_collision_points = 0;     // points tolerated in finger and palm boxes (sensor noise)
   double dedupe_distance_m = 0.01;  // grasps closer than this ...
   double dedupe_angle_deg = 15.0;   // ... and within this rotation are duplicates
 };

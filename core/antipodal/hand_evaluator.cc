@@ -147,22 +147,35 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
 
   // The contacts' normal signs are not trusted (at a silhouette the sensor
   // side is ambiguous); being the extreme along x already says which side of
-  // the surface the jaw is on.
-  float best_low = 0, best_high = 0;
+  // the surface the jaw is on. Most of a jaw's contact band must face it:
+  // PCA normals at an edge are blends of the two faces, and a single one
+  // would pass a jaw that really sits on the edge.
+  struct Side {
+    int total = 0, in_cone = 0;
+    float alignment = 0;
+  } low, high;
   for (std::uint32_t i : held_) {
     const SlabPoint& p = slab_[i];
-    const bool low = p.x <= x_min + params_.contact_band;
-    const bool high = p.x >= x_max - params_.contact_band;
-    if (!low && !high) continue;
-    const float alignment = std::abs(object_normals_[p.index].dot(axes.x));
-    if (low) best_low = std::max(best_low, alignment);
-    if (high) best_high = std::max(best_high, alignment);
+    const bool is_low = p.x <= x_min + params_.contact_band;
+    const bool is_high = p.x >= x_max - params_.contact_band;
+    if (!is_low && !is_high) continue;
+    const Eigen::Vector3f& n = object_normals_[p.index];
+    if (n.squaredNorm() < 0.5f) continue;
+    const float alignment = std::abs(n.dot(axes.x));
+    for (Side* side : {is_low ? &low : nullptr, is_high ? &high : nullptr}) {
+      if (side == nullptr) continue;
+      ++side->total;
+      side->in_cone += alignment >= params_.cos_friction_cone;
+      side->alignment += alignment;
+    }
   }
-  const float antipodal = std::min(best_low, best_high);
-  if (antipodal < params_.cos_friction_cone) {
+  auto holds = [](const Side& s) { return s.total > 0 && 2 * s.in_cone >= s.total; };
+  if (!holds(low) || !holds(high)) {
     ++counters->not_antipodal;
     return;
   }
+  const float antipodal = std::min(low.alignment / static_cast<float>(low.total),
+                                   high.alignment / static_cast<float>(high.total));
 
   const float depth_held = std::clamp((z_max - z_min) / h.finger_depth, 0.0f, 1.0f);
   const float off_centre =

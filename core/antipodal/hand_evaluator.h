@@ -15,9 +15,9 @@
 // when those points are at least `min_points`, the opening fits the stroke,
 // every box is `clearance` above the support plane, no more than
 // `max_collision_points` scene or object points lie in the fingers and palm or
-// scene points between the fingers, and at each jaw a contact point (within
-// `contact_band` of the extreme along x) has a normal within the friction
-// cone of the closing axis. Not thread-safe (reuses buffers): one per thread.
+// scene points between the fingers, and at each jaw at least half the contact
+// points (within `contact_band` of the extreme along x) have normals within
+// the friction cone of the closing axis. Not thread-safe (reuses buffers): one per thread.
 
 #include <cstdint>
 #include <optional>

@@ -1,1 +1,4 @@
-# Tests of core/antipodal.
+# Tests of core/antipodal: hand-built scenes, the GPD tutorial clouds, and
+# PCL's NormalEstimation as the oracle for the normals.
+graspd_test(antipodal_grasp_sampler_test SOURCES antipodal_grasp_sampler_test.cc
+  DEPS graspd_core_antipodal)
