@@ -8,7 +8,9 @@ find_package(nlohmann_json REQUIRED)
 # ServerConfig, its YAML file and its command-line flags.
 graspd_library(graspd_server_config
   SOURCES server_config.cc config_fields.cc config_yaml.cc config_cli.cc
-  PUBLIC_DEPS graspd_core_common graspd_core_grasp graspd_core_planning
+  PUBLIC_DEPS graspd_core_common graspd_core_grasp graspd_core_planning graspd_core_detection
+              graspd_core_object_segmentation graspd_core_antipodal graspd_core_registration
+              graspd_core_tracking graspd_core_generative
   PRIVATE_DEPS yaml-cpp CLI11::CLI11)
 
 # Structured (text / JSON lines) logging.
@@ -30,9 +32,15 @@ graspd_library(graspd_server_scene_store
 # proto ↔ core conversions, validation and the ErrorCode → gRPC status mapping.
 graspd_library(graspd_server_conversion
   SOURCES status_mapping.cc plan_request_conversion.cc plan_response_conversion.cc
-          scene_decoding.cc
-  PUBLIC_DEPS graspd_proto graspd_core_io graspd_core_planning graspd_server_config
-              graspd_server_scene_store)
+          scene_decoding.cc pose_conversion.cc
+  PUBLIC_DEPS graspd_proto graspd_core_io graspd_core_planning graspd_core_arms
+              graspd_server_config graspd_server_scene_store)
+
+# Models loaded at start-up (detector, segmentation table, depth planners).
+graspd_library(graspd_server_models
+  SOURCES pipeline_models.cc
+  PUBLIC_DEPS graspd_server_config graspd_core_detection graspd_core_object_segmentation
+              graspd_core_generative)
 
 # Per-call plumbing every service shares: request ids and the one log line per call.
 graspd_library(graspd_server_calls
@@ -44,11 +52,13 @@ add_subdirectory(demonstration)
 
 # The planning service, its call reactors and the GraspdServer that hosts every service.
 graspd_library(graspd_server_lib
-  SOURCES plan_grasps_reactor.cc upload_scene_reactor.cc grasp_planning_service.cc
+  SOURCES plan_grasps_reactor.cc plan_pipelines.cc target_finder.cc object_model_session.cc
+          track_grasp_session.cc upload_scene_reactor.cc grasp_planning_service.cc
           graspd_server.cc
   PUBLIC_DEPS graspd_server_calls graspd_server_conversion graspd_server_pool
               graspd_server_scene_store graspd_server_logging graspd_server_config graspd_proto
-              gRPC::grpc++ gRPC::grpc++_reflection graspd_server_demonstration)
+              graspd_server_models gRPC::grpc++ gRPC::grpc++_reflection graspd_server_demonstration
+  PRIVATE_DEPS graspd_core_detection_planning graspd_core_antipodal graspd_core_segmentation)
 
 add_executable(graspd main.cc)
 target_link_libraries(graspd PRIVATE graspd_server_lib)

@@ -14,7 +14,7 @@
 namespace graspd::server {
 
 using ConfigFieldRef = std::variant<int*, std::int64_t*, std::uint32_t*, std::uint64_t*, double*,
-                                    bool*, std::string*, LogFormat*>;
+                                    float*, bool*, std::string*, LogFormat*>;
 
 struct ConfigField {
   const char* key;   // dotted YAML path; the flag is "--" + key with '.' and '_' as '-'

@@ -1,6 +1,7 @@
 #include "server/grasp_planning_service.h"
 
 #include "server/plan_grasps_reactor.h"
+#include "server/stream_session_traits.h"
 #include "server/upload_scene_reactor.h"
 
 namespace graspd::server {
@@ -14,6 +15,16 @@ grpc::ServerUnaryReactor* GraspPlanningServiceImpl::PlanGrasps(grpc::CallbackSer
 grpc::ServerReadReactor<v1::UploadSceneRequest>* GraspPlanningServiceImpl::UploadScene(
     grpc::CallbackServerContext* context, v1::UploadSceneResponse* response) {
   return new UploadSceneReactor(context_, context, response);  // deletes itself
+}
+
+grpc::ServerBidiReactor<v1::BuildObjectModelRequest, v1::BuildObjectModelResponse>*
+GraspPlanningServiceImpl::BuildObjectModel(grpc::CallbackServerContext* context) {
+  return new BuildObjectModelReactor(context_, context);  // deletes itself
+}
+
+grpc::ServerBidiReactor<v1::TrackGraspRequest, v1::TrackGraspResponse>*
+GraspPlanningServiceImpl::TrackGrasp(grpc::CallbackServerContext* context) {
+  return new TrackGraspReactor(context_, context);  // deletes itself
 }
 
 }  // namespace graspd::server

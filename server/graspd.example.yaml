@@ -52,3 +52,39 @@ planner:                        # pipeline A (TabletopPlannerConfig)
   object_clearance_m: 0.012
   box_margin_m: 0.0
   seed: 42
+detector:                       # pipeline B/C object detector (OpenCV DNN); no weights = none
+  weights: ""                   # darknet .weights or .onnx, e.g. ../shared/data/detector/yolo-fastest-1.1/yolo-fastest-1.1-xl.weights
+  cfg: ""                       # the darknet .cfg; empty for ONNX
+  names: ""                     # class names, one per line (coco.names)
+  input_width_px: 0             # 0 = from the .cfg
+  input_height_px: 0
+  letterbox: false
+  confidence_threshold: 0.25
+  nms_iou_threshold: 0.45
+segmentation:                   # pipeline B class-aware segmentation
+  table: ""                     # class -> method YAML; empty = config/coco_segmentation_methods.yaml (built in)
+  threads: 2
+  voxel_size_m: 0.004
+  plane_distance_m: 0.01
+  cylinder_distance_m: 0.01
+antipodal:                      # antipodal grasp sampler
+  num_samples: 200
+  num_orientations: 8
+  friction_coefficient: 0.5
+  min_points_in_closing_region: 10
+object_model:                   # BuildObjectModel defaults
+  voxel_size_m: 0.005
+  max_rotation_deg: 10.0
+  max_translation_m: 0.05
+  max_fitness_m: 0.01
+  min_overlap: 0.3
+generative:                     # pipeline C depth planner; no model_dir = the analytic planner
+  model_dir: ""                 # e.g. ../shared/data/models/grconvnet3_cornell_rgbd_ch16
+  card_path: ""                 # e.g. models/grconvnet3_cornell_rgbd_ch16/model_card.yaml
+  threads: 1
+tracking:                       # TrackGrasp defaults
+  far_window: 10
+  near_window: 20
+  near_distance_m: 0.2
+  seen_window: 10
+  min_seen: 5

@@ -17,7 +17,8 @@ GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger
   pool_ = std::make_unique<PlanningWorkerPool>(EffectiveWorkerThreads(config_),
                                                static_cast<std::size_t>(config_.queue_capacity));
   scenes_ = std::make_unique<SceneStore>(config_.scene_store);
-  context_.reset(new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}});
+  context_.reset(
+      new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}, nullptr});
   service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
   demonstration_service_ =
       std::make_unique<DemonstrationServiceImpl>(*context_, config_.demonstration);
@@ -27,6 +28,9 @@ GraspdServer::~GraspdServer() { Shutdown(); }
 
 Result<int> GraspdServer::Start() {
   GRASPD_CHECK_MSG(server_ == nullptr, "GraspdServer::Start called twice");
+  Result<std::shared_ptr<const PipelineModels>> models = PipelineModels::Load(config_);
+  if (!models.ok()) return models.error();
+  context_->models = std::move(models).value();
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
 
@@ -52,7 +56,9 @@ Result<int> GraspdServer::Start() {
                 {"port", std::int64_t{port_}},
                 {"worker_threads", std::int64_t{pool_->threads()}},
                 {"queue_capacity", std::int64_t{config_.queue_capacity}},
-                {"max_message_bytes", config_.max_message_bytes}});
+                {"max_message_bytes", config_.max_message_bytes},
+                {"detector", context_->models->detector ? config_.detector.model_path : "none"},
+                {"depth_planner", context_->models->depth_planner().name()}});
   return port_;
 }
 

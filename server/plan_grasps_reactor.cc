@@ -1,18 +1,13 @@
 #include "server/plan_grasps_reactor.h"
 
-#include "core/planning/tabletop_planner.h"
+#include "core/common/stage_timing.h"
+#include "server/plan_pipelines.h"
 #include "server/plan_response_conversion.h"
 #include "server/request_id.h"
-#include "server/scene_decoding.h"
 #include "server/status_mapping.h"
 
 namespace graspd::server {
 namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 bool IsStop(ErrorCode code) {
   return code == ErrorCode::kDeadlineExceeded || code == ErrorCode::kCancelled;
@@ -55,7 +50,7 @@ std::optional<ErrorCode> PlanGraspsReactor::StopReason() const {
 void PlanGraspsReactor::RunOnWorker() {
   ServiceCounters& counters = service_.counters;
   ++counters.plans_started;
-  const double queue_wait_ms = MsSince(submitted_);
+  const double queue_wait_ms = MillisecondsSince(submitted_);
   if (service_.hooks.before_plan) service_.hooks.before_plan();
 
   const StopToken stop([this, &counters]() -> std::optional<ErrorCode> {
@@ -68,25 +63,23 @@ void PlanGraspsReactor::RunOnWorker() {
     Reply(ToGrpcStatus(error));
   };
 
-  if (MaybeError e = stop.Check("decode")) return fail(*e);
-  const auto decode_start = std::chrono::steady_clock::now();
-  Result<std::shared_ptr<const PointCloud>> cloud = DecodeScene(*request_, service_.scenes);
-  if (!cloud.ok()) return fail(cloud.error());
-  const double decode_ms = MsSince(decode_start);
-  const std::string& frame_id = (*cloud)->frame_id;
-  if (MaybeError e = CheckWorkspaceFrame(settings_, frame_id)) return fail(*e);
-
-  const TabletopPlanner planner(settings_.planner_config);
-  Result<PlanResult> result = planner.Plan(**cloud, settings_.request, stop);
-  if (!result.ok()) return fail(result.error());
+  Result<PlanOutcome> outcome = RunPlanPipeline(*request_, settings_, service_, stop);
+  if (!outcome.ok()) return fail(outcome.error());
+  const PlanResult& result = outcome->plan;
 
   AddStageTiming("queue_wait", queue_wait_ms, *response_);
-  AddStageTiming("decode", decode_ms, *response_);
-  FillPlanResponse(*result, frame_id, settings_.planner, *response_);
+  AddStageTiming("decode", outcome->decode_ms, *response_);
+  FillPlanResponse(result, outcome->frame_id, settings_.planner, *response_);
+  for (const Detection& d : outcome->detections) {
+    ToProtoDetection(d, *response_->add_detections());
+  }
+  if (outcome->arm_choice) {
+    FillArmChoice(*outcome->arm_choice, settings_.arms, *response_->mutable_arm_choice());
+  }
   response_->set_request_id(log_.request_id());
   response_->set_total_ms(log_.ElapsedMs());
-  log_.Add({"objects", static_cast<std::int64_t>(result->objects.size())});
-  log_.Add({"grasps", static_cast<std::int64_t>(result->grasps.size())});
+  log_.Add({"objects", static_cast<std::int64_t>(result.objects.size())});
+  log_.Add({"grasps", static_cast<std::int64_t>(result.grasps.size())});
   ++counters.plans_succeeded;
   Reply(grpc::Status::OK);
 }

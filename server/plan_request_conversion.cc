@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "server/pose_conversion.h"
+
 namespace graspd::server {
 namespace {
 
@@ -33,20 +35,106 @@ MaybeError Override(double requested, double& target, const std::string& field) 
   return std::nullopt;
 }
 
-Result<v1::Planner> ResolvePlanner(int value) {
+// Which pipeline serves the request (see PlanRoute).
+MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out) {
+  const int value = request.planner();
   if (!v1::Planner_IsValid(value)) {
     return InvalidArgument("planner", "unknown value " + std::to_string(value));
   }
   const auto planner = static_cast<v1::Planner>(value);
+  const bool rgbd = request.scene_case() == v1::PlanGraspsRequest::kRgbd;
+  const bool by_class = request.target().kind_case() == v1::Target::kClassName;
+  if (by_class && !rgbd) {
+    return InvalidArgument("target.class_name",
+                           "a class target needs an rgbd scene (a colour image to detect in)");
+  }
   switch (planner) {
     case v1::PLANNER_UNSPECIFIED:
     case v1::PLANNER_AUTO:
+      out.route = by_class ? PlanRoute::kDetection : PlanRoute::kBox;
+      break;
     case v1::PLANNER_BOX:
-      return v1::PLANNER_BOX;
+      if (by_class) {
+        return InvalidArgument("planner",
+                               "PLANNER_BOX cannot aim at a class; use PLANNER_AUTO, "
+                               "PLANNER_ANTIPODAL or PLANNER_GENERATIVE");
+      }
+      out.route = PlanRoute::kBox;
+      break;
+    case v1::PLANNER_ANTIPODAL:
+      out.route = by_class ? PlanRoute::kDetection : PlanRoute::kAntipodalCloud;
+      break;
+    case v1::PLANNER_GENERATIVE:
+      if (!rgbd) {
+        return InvalidArgument("planner",
+                               "PLANNER_GENERATIVE plans on depth images: send an "
+                               "rgbd scene");
+      }
+      out.route = PlanRoute::kGenerative;
+      break;
     default:
       return Error{ErrorCode::kUnimplemented, "planner",
-                   v1::Planner_Name(planner) + " is not available in this build (use PLANNER_BOX)"};
+                   v1::Planner_Name(planner) + " is not available in this build"};
   }
+  out.planner = out.route == PlanRoute::kBox          ? v1::PLANNER_BOX
+                : out.route == PlanRoute::kGenerative ? v1::PLANNER_GENERATIVE
+                                                      : v1::PLANNER_ANTIPODAL;
+  return std::nullopt;
+}
+
+MaybeError ConvertArms(const google::protobuf::RepeatedPtrField<v1::Arm>& arms,
+                       std::vector<ArmDescription>& out) {
+  for (int i = 0; i < arms.size(); ++i) {
+    const v1::Arm& arm = arms[i];
+    const std::string field = "arms[" + std::to_string(i) + "]";
+    ArmDescription a;
+    a.name = arm.name().empty() ? "arm" + std::to_string(i) : arm.name();
+    Result<Pose> base = FromProtoPose(arm.base_pose(), field + ".base_pose");
+    if (!base.ok()) return base.error();
+    Result<Pose> hand = FromProtoPose(arm.hand_pose(), field + ".hand_pose");
+    if (!hand.ok()) return hand.error();
+    a.X_WBase = *base;
+    a.X_WHand = *hand;
+    switch (arm.reach_case()) {
+      case v1::Arm::kReachRadiusM:
+        if (!(arm.reach_radius_m() > 0) || !std::isfinite(arm.reach_radius_m())) {
+          return InvalidArgument(field + ".reach_radius_m", "must be positive and finite");
+        }
+        a.reachable = WorkspaceSphere(a.X_WBase.translation(), arm.reach_radius_m());
+        break;
+      case v1::Arm::kReachBox: {
+        const v1::AxisAlignedBox& b = arm.reach_box();
+        if (auto e = CheckFinite(b.min_m(), field + ".reach_box.min_m")) return e;
+        if (auto e = CheckFinite(b.max_m(), field + ".reach_box.max_m")) return e;
+        a.reachable = WorkspaceBox(AxisAlignedBox{ToEigen(b.min_m()), ToEigen(b.max_m())});
+        break;
+      }
+      case v1::Arm::REACH_NOT_SET:
+        return InvalidArgument(field + ".reach", "reach_radius_m or reach_box is required");
+    }
+    out.push_back(std::move(a));
+  }
+  return std::nullopt;
+}
+
+MaybeError ConvertMethodOverrides(
+    const google::protobuf::RepeatedPtrField<v1::SegmentationMethodOverride>& overrides,
+    std::map<std::string, SegmentationMethod>& out) {
+  for (int i = 0; i < overrides.size(); ++i) {
+    const std::string field = "segmentation_methods[" + std::to_string(i) + "]";
+    if (overrides[i].class_name().empty()) {
+      return InvalidArgument(field + ".class_name", "required");
+    }
+    std::optional<SegmentationMethod> method = ParseSegmentationMethod(overrides[i].method());
+    if (!method) {
+      return InvalidArgument(field + ".method",
+                             "unknown method '" + overrides[i].method() +
+                                 "' (planar, vertical_planar_handle, horizontal_planar, tabletop, "
+                                 "cylinder, sphere, region_growing, none)");
+    }
+    out[overrides[i].class_name()] = *method;
+  }
+  return std::nullopt;
 }
 
 MaybeError ConvertWorkspace(const v1::AxisAlignedBox& box, PlanSettings& out) {
@@ -70,8 +158,8 @@ MaybeError ConvertWorkspace(const v1::AxisAlignedBox& box, PlanSettings& out) {
 MaybeError ConvertTarget(const v1::Target& target, TabletopRequest& out) {
   switch (target.kind_case()) {
     case v1::Target::kClassName:
-      return Error{ErrorCode::kFailedPrecondition, "target.class_name",
-                   "no detector configured (targets by class name are not available yet)"};
+      if (target.class_name().empty()) return InvalidArgument("target.class_name", "empty");
+      return std::nullopt;  // the detection pipeline aims at it
     case v1::Target::kObjectId:
       out.target_object_id = target.object_id();
       return std::nullopt;
@@ -148,9 +236,14 @@ Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,
   if (request.scene_case() == v1::PlanGraspsRequest::SCENE_NOT_SET) {
     return InvalidArgument("scene", "one of cloud, cloud_file, rgbd, scene_name is required");
   }
-  Result<v1::Planner> planner = ResolvePlanner(request.planner());
-  if (!planner.ok()) return planner.error();
-  out.planner = *planner;
+  if (auto e = ResolveRoute(request, out)) return *e;
+  if (request.target().kind_case() == v1::Target::kClassName) {
+    out.target_class = request.target().class_name();
+  }
+  if (auto e = ConvertMethodOverrides(request.segmentation_methods(), out.method_overrides)) {
+    return *e;
+  }
+  if (auto e = ConvertArms(request.arms(), out.arms)) return *e;
 
   Result<Gripper> gripper = ConvertGripper(request.gripper(), config.default_gripper);
   if (!gripper.ok()) return gripper.error();

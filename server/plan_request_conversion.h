@@ -1,12 +1,17 @@
 #pragma once
 // PlanGraspsRequest → what the tabletop planner needs, everything but the
 // scene payload (scene_decoding.h decodes that on a worker). Validation names
-// the offending field: INVALID_ARGUMENT for malformed values, FAILED_PRECONDITION
-// for a target.class_name (no detector yet), UNIMPLEMENTED for a planner this
-// build cannot run. Zero-valued gripper / limits / segmentation members take the
+// the offending field: INVALID_ARGUMENT for malformed values (a class target
+// without an RGB-D scene, PLANNER_GENERATIVE on a cloud), UNIMPLEMENTED for a
+// planner this build cannot run. Zero-valued gripper / limits / segmentation members take the
 // server's defaults. Thread-safe (no shared state).
 
+#include <map>
 #include <string>
+#include <vector>
+
+#include "core/arms/arm_selector.h"
+#include "core/object_segmentation/object_segmenter.h"
 
 #include "core/common/result.h"
 #include "core/planning/tabletop_planner.h"
@@ -15,11 +20,20 @@
 
 namespace graspd::server {
 
+// The pipeline a PlanGrasps request runs: kBox (A) on any scene; kAntipodalCloud:
+// A's segmentation with antipodal grasps per object; kDetection (B): an RGB-D
+// frame with a class target; kGenerative (C): a depth planner on an RGB-D frame.
+enum class PlanRoute { kBox, kAntipodalCloud, kDetection, kGenerative };
+
 struct PlanSettings {
-  v1::Planner planner = v1::PLANNER_BOX;  // the planner that will run
-  TabletopPlannerConfig planner_config;   // server config with the request's overrides
+  v1::Planner planner = v1::PLANNER_BOX;  // reported in the response
+  PlanRoute route = PlanRoute::kBox;
+  TabletopPlannerConfig planner_config;  // server config with the request's overrides
   TabletopRequest request;
   std::string workspace_frame_id;  // empty = the scene's frame
+  std::string target_class;        // Target.class_name, when set
+  std::map<std::string, SegmentationMethod> method_overrides;
+  std::vector<ArmDescription> arms;  // in the scene's frame
 };
 
 Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,

@@ -2,40 +2,25 @@
 
 #include <Eigen/Geometry>
 
+#include "server/pose_conversion.h"
+
 namespace graspd::server {
-namespace {
-
-void ToProto(const Eigen::Vector3d& v, v1::Vector3& out) {
-  out.set_x(v.x());
-  out.set_y(v.y());
-  out.set_z(v.z());
-}
-
-void ToProto(const ImageBox& box, v1::ImageBox& out) {
+void ToProtoImageBox(const ImageBox& box, v1::ImageBox& out) {
   out.set_x_px(box.x);
   out.set_y_px(box.y);
   out.set_width_px(box.width);
   out.set_height_px(box.height);
 }
 
-void ToProto(const DetectedObject& object, const std::string& frame_id, v1::DetectedObject& out) {
-  out.set_id(object.id);
-  out.set_label(object.label);
-  out.set_confidence(object.confidence);
-  if (object.image_box) ToProto(*object.image_box, *out.mutable_image_box());
-  v1::OrientedBox& box = *out.mutable_collision_box();
-  box.set_frame_id(frame_id);
-  server::ToProto(object.collision_box.X_FB, *box.mutable_pose());
-  ToProto(object.collision_box.size_m, *box.mutable_size_m());
-  ToProto(object.centroid_F, *out.mutable_centroid());
-  out.set_point_count(static_cast<std::uint32_t>(object.point_count));
-  out.set_segmentation(object.segmentation);
-  out.set_no_grasp_reason(object.no_grasp_reason);
+void ToProtoBox(const OrientedBox& box, const std::string& frame_id, v1::OrientedBox& out) {
+  out.set_frame_id(frame_id);
+  ToProtoPose(box.X_FB, *out.mutable_pose());
+  ToProtoVector(box.size_m, *out.mutable_size_m());
 }
 
-void ToProto(const Grasp& grasp, const std::string& frame_id, v1::Grasp& out) {
+void ToProtoGrasp(const Grasp& grasp, const std::string& frame_id, v1::Grasp& out) {
   out.set_frame_id(frame_id);
-  server::ToProto(grasp.X_FG, *out.mutable_pose());
+  ToProtoPose(grasp.X_FG, *out.mutable_pose());
   out.set_opening_m(grasp.opening_m);
   out.set_force_n(grasp.force_n);
   out.set_score(grasp.score);
@@ -44,7 +29,7 @@ void ToProto(const Grasp& grasp, const std::string& frame_id, v1::Grasp& out) {
   out.set_object_id(grasp.object_id);
   out.set_planner(grasp.planner);
   // The approach is the grasp frame's +z.
-  ToProto(Eigen::Vector3d(grasp.X_FG.linear().col(2)), *out.mutable_approach_direction());
+  ToProtoVector(grasp.X_FG.linear().col(2), *out.mutable_approach_direction());
   if (grasp.image_grasp) {
     v1::ImageGrasp& g = *out.mutable_image_grasp();
     g.set_center_x_px(grasp.image_grasp->center_u_px);
@@ -55,17 +40,27 @@ void ToProto(const Grasp& grasp, const std::string& frame_id, v1::Grasp& out) {
   }
 }
 
-}  // namespace
-
-void ToProto(const Pose& X_FB, v1::Pose& out) {
-  ToProto(Eigen::Vector3d(X_FB.translation()), *out.mutable_position());
-  const Eigen::Quaterniond q(X_FB.rotation());
-  v1::Quaternion& o = *out.mutable_orientation();
-  o.set_x(q.x());
-  o.set_y(q.y());
-  o.set_z(q.z());
-  o.set_w(q.w());
+void ToProtoDetection(const Detection& detection, v1::Detection& out) {
+  out.set_label(detection.label);
+  out.set_confidence(detection.confidence);
+  ToProtoImageBox(detection.box, *out.mutable_image_box());
 }
+
+namespace {
+
+void ToProto(const DetectedObject& object, const std::string& frame_id, v1::DetectedObject& out) {
+  out.set_id(object.id);
+  out.set_label(object.label);
+  out.set_confidence(object.confidence);
+  if (object.image_box) ToProtoImageBox(*object.image_box, *out.mutable_image_box());
+  ToProtoBox(object.collision_box, frame_id, *out.mutable_collision_box());
+  ToProtoVector(object.centroid_F, *out.mutable_centroid());
+  out.set_point_count(static_cast<std::uint32_t>(object.point_count));
+  out.set_segmentation(object.segmentation);
+  out.set_no_grasp_reason(object.no_grasp_reason);
+}
+
+}  // namespace
 
 void AddStageTiming(const std::string& stage, double ms, v1::PlanGraspsResponse& response) {
   v1::StageTiming& t = *response.add_stage_timings();
@@ -82,15 +77,29 @@ void FillPlanResponse(const PlanResult& result, const std::string& frame_id, v1:
   for (const DetectedObject& object : result.objects) {
     ToProto(object, frame_id, *response.add_objects());
   }
-  for (const Grasp& grasp : result.grasps) ToProto(grasp, frame_id, *response.add_grasps());
+  for (const Grasp& grasp : result.grasps) ToProtoGrasp(grasp, frame_id, *response.add_grasps());
   if (result.support_plane) {
     v1::Plane& plane = *response.mutable_support_plane();
     plane.set_frame_id(frame_id);
-    ToProto(result.support_plane->normal, *plane.mutable_normal());
+    ToProtoVector(result.support_plane->normal, *plane.mutable_normal());
     plane.set_d_m(result.support_plane->d);
     plane.set_inlier_count(static_cast<std::uint32_t>(result.support_inliers));
   }
   for (const StageTiming& t : result.timings) AddStageTiming(t.stage, t.ms, response);
+}
+
+void FillArmChoice(const ArmChoice& choice, const std::vector<ArmDescription>& arms,
+                   v1::ArmChoice& out) {
+  if (choice.arm_index) out.set_arm(arms[*choice.arm_index].name);
+  if (choice.grasp_index) out.set_grasp_index(static_cast<std::uint32_t>(*choice.grasp_index));
+  out.set_reason(choice.reason);
+  for (const ArmAttempt& a : choice.attempts) {
+    v1::ArmAttempt& o = *out.add_attempts();
+    o.set_arm(a.arm);
+    o.set_hand_distance_m(a.hand_distance_m);
+    o.set_reachable(a.reachable);
+    o.set_reason(a.reason);
+  }
 }
 
 }  // namespace graspd::server

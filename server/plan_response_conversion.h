@@ -3,6 +3,10 @@
 // scene's frame_id; poses as position + quaternion (x, y, z, w). Thread-safe.
 
 #include <string>
+#include <vector>
+
+#include "core/arms/arm_selector.h"
+#include "core/detection/object_detector.h"
 
 #include "core/planning/tabletop_planner.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
@@ -15,7 +19,13 @@ namespace graspd::server {
 void FillPlanResponse(const PlanResult& result, const std::string& frame_id, v1::Planner planner,
                       v1::PlanGraspsResponse& response);
 
-void ToProto(const Pose& X_FB, v1::Pose& out);
+void ToProtoGrasp(const Grasp& grasp, const std::string& frame_id, v1::Grasp& out);
+void ToProtoBox(const OrientedBox& box, const std::string& frame_id, v1::OrientedBox& out);
+void ToProtoImageBox(const ImageBox& box, v1::ImageBox& out);
+void ToProtoDetection(const Detection& detection, v1::Detection& out);
+// `arms` are the ones the choice was made among (for their names).
+void FillArmChoice(const ArmChoice& choice, const std::vector<ArmDescription>& arms,
+                   v1::ArmChoice& out);
 void AddStageTiming(const std::string& stage, double ms, v1::PlanGraspsResponse& response);
 
 }  // namespace graspd::server

@@ -1,4 +1,4 @@
-#include "server/demonstration/pose_conversion.h"
+#include "server/pose_conversion.h"
 
 #include <cmath>
 

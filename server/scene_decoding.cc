@@ -42,29 +42,6 @@ Result<CloudPtr> Share(Result<PointCloud> cloud) {
   return CloudPtr(std::make_shared<const PointCloud>(std::move(cloud).value()));
 }
 
-Result<CloudPtr> DecodePacked(const v1::PackedPointCloud& in) {
-  if (static_cast<std::uint64_t>(in.width()) * in.height() == 0 || in.data().empty()) {
-    return InvalidArgument("cloud", "empty cloud (width " + std::to_string(in.width()) +
-                                        " x height " + std::to_string(in.height()) + ", " +
-                                        std::to_string(in.data().size()) + " data bytes)");
-  }
-  PackedCloudView view;
-  view.width = in.width();
-  view.height = in.height();
-  view.point_step_bytes = in.point_step_bytes();
-  view.row_step_bytes = in.row_step_bytes();
-  view.data = in.data();
-  view.frame_id = in.frame_id();
-  for (int i = 0; i < in.fields_size(); ++i) {
-    const v1::PointField& f = in.fields(i);
-    Result<PackedFieldType> type =
-        ToFieldType(f.type(), "cloud.fields[" + std::to_string(i) + "].type");
-    if (!type.ok()) return type.error();
-    view.fields.push_back(PackedField{f.name(), f.offset_bytes(), *type, f.count()});
-  }
-  return Share(UnpackCloud(view, "cloud"));
-}
-
 Result<CloudPtr> DecodeFile(const v1::CloudFile& in) {
   if (in.data().empty()) return InvalidArgument("cloud_file.data", "empty");
   Result<CloudFileFormat> format =
@@ -110,24 +87,11 @@ Result<ImageView> ToImageView(const v1::Image& in, const std::string& field) {
   return view;
 }
 
-Result<CloudPtr> DecodeRgbd(const v1::RgbdFrame& in) {
-  if (!in.has_depth() || in.depth().data().empty()) {
-    return InvalidArgument("rgbd.depth.data", "empty");
-  }
-  Result<ImageView> depth = ToImageView(in.depth(), "rgbd.depth");
-  if (!depth.ok()) return depth.error();
-  std::optional<ImageView> color;
-  if (in.has_color() && !in.color().data().empty()) {
-    Result<ImageView> c = ToImageView(in.color(), "rgbd.color");
-    if (!c.ok()) return c.error();
-    color = *c;
-  }
-  const v1::CameraIntrinsics& k = in.intrinsics();
-  PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
-                               k.fy_px(),    k.cx_px(),     k.cy_px()};
-  Result<PointCloud> cloud = RgbdToCloud(*depth, color ? &*color : nullptr, intrinsics, "rgbd");
-  if (!cloud.ok()) return cloud.error();
-  cloud->frame_id = in.depth().frame_id();
+Result<CloudPtr> DecodeRgbdCloud(const v1::RgbdFrame& in) {
+  Result<RgbdImages> images = DecodeRgbdFrame(in, "rgbd");
+  if (!images.ok()) return images.error();
+  PointCloud cloud = BackProjectRgbd(*images);
+  cloud.frame_id = in.depth().frame_id();
   return Share(std::move(cloud));
 }
 
@@ -150,11 +114,11 @@ Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::
 Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneStore& store) {
   switch (request.scene_case()) {
     case v1::PlanGraspsRequest::kCloud:
-      return DecodePacked(request.cloud());
+      return Share(DecodePackedCloud(request.cloud(), "cloud"));
     case v1::PlanGraspsRequest::kCloudFile:
       return DecodeFile(request.cloud_file());
     case v1::PlanGraspsRequest::kRgbd:
-      return DecodeRgbd(request.rgbd());
+      return DecodeRgbdCloud(request.rgbd());
     case v1::PlanGraspsRequest::kSceneName: {
       if (request.scene_name().empty()) return InvalidArgument("scene_name", "empty");
       return store.Find(request.scene_name());
@@ -163,6 +127,47 @@ Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneSt
       break;
   }
   return InvalidArgument("scene", "one of cloud, cloud_file, rgbd, scene_name is required");
+}
+
+Result<PointCloud> DecodePackedCloud(const v1::PackedPointCloud& in, const std::string& field) {
+  if (static_cast<std::uint64_t>(in.width()) * in.height() == 0 || in.data().empty()) {
+    return InvalidArgument(field, "empty cloud (width " + std::to_string(in.width()) +
+                                      " x height " + std::to_string(in.height()) + ", " +
+                                      std::to_string(in.data().size()) + " data bytes)");
+  }
+  PackedCloudView view;
+  view.width = in.width();
+  view.height = in.height();
+  view.point_step_bytes = in.point_step_bytes();
+  view.row_step_bytes = in.row_step_bytes();
+  view.data = in.data();
+  view.frame_id = in.frame_id();
+  for (int i = 0; i < in.fields_size(); ++i) {
+    const v1::PointField& f = in.fields(i);
+    Result<PackedFieldType> type =
+        ToFieldType(f.type(), field + ".fields[" + std::to_string(i) + "].type");
+    if (!type.ok()) return type.error();
+    view.fields.push_back(PackedField{f.name(), f.offset_bytes(), *type, f.count()});
+  }
+  return UnpackCloud(view, field);
+}
+
+Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& in, const std::string& field) {
+  if (!in.has_depth() || in.depth().data().empty()) {
+    return InvalidArgument(field + ".depth.data", "empty");
+  }
+  Result<ImageView> depth = ToImageView(in.depth(), field + ".depth");
+  if (!depth.ok()) return depth.error();
+  std::optional<ImageView> color;
+  if (in.has_color() && !in.color().data().empty()) {
+    Result<ImageView> c = ToImageView(in.color(), field + ".color");
+    if (!c.ok()) return c.error();
+    color = *c;
+  }
+  const v1::CameraIntrinsics& k = in.intrinsics();
+  PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
+                               k.fy_px(),    k.cx_px(),     k.cy_px()};
+  return DecodeRgbd(*depth, color ? &*color : nullptr, intrinsics, field);
 }
 
 }  // namespace graspd::server

@@ -7,11 +7,13 @@
 // an unknown scene_name. Thread-safe; reads `request` only.
 
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "core/cloud/point_cloud.h"
 #include "core/common/result.h"
 #include "core/io/cloud_file.h"
+#include "core/io/rgbd_image.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/scene_store.h"
 
@@ -19,6 +21,13 @@ namespace graspd::server {
 
 Result<std::shared_ptr<const PointCloud>> DecodeScene(const v1::PlanGraspsRequest& request,
                                                       const SceneStore& store);
+
+// A packed cloud (UnpackCloud); errors name `field` ("cloud", "view.cloud").
+Result<PointCloud> DecodePackedCloud(const v1::PackedPointCloud& cloud, const std::string& field);
+
+// An RGB-D frame decoded for the image pipelines (B, C), not back-projected.
+// Errors as DecodeScene's, with `field` as the prefix ("rgbd", "view.rgbd").
+Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& frame, const std::string& field);
 
 // PCD unless the bytes start like a PLY file; an explicit format wins.
 Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::string_view bytes,

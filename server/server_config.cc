@@ -89,6 +89,24 @@ MaybeError ValidateServerConfig(const ServerConfig& c) {
     e->field = "planner." + e->field;
     return e;
   }
+  if (!c.detector.model_path.empty() && c.detector.names_path.empty()) {
+    return InvalidArgument("detector.names", "required when detector.weights is set");
+  }
+  if (auto e = AtLeast(c.segmentation_threads, 1, "segmentation.threads")) return e;
+  if (auto e = AtLeast(c.antipodal.num_samples, 1, "antipodal.num_samples")) return e;
+  if (auto e = AtLeast(c.antipodal.num_orientations, 1, "antipodal.num_orientations")) return e;
+  if (!(c.antipodal.friction_coefficient >= 0)) {
+    return InvalidArgument("antipodal.friction_coefficient", "must be >= 0");
+  }
+  if (auto e = AtLeast(c.generative.threads, 1, "generative.threads")) return e;
+  if (auto e = ValidateObjectModelConfig(c.object_model)) {
+    e->field = "object_model." + e->field;
+    return e;
+  }
+  if (auto e = ValidateGraspTrackerConfig(c.tracking)) {
+    e->field = "tracking." + e->field;
+    return e;
+  }
   return std::nullopt;
 }
 

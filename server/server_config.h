@@ -6,9 +6,15 @@
 #include <cstdint>
 #include <string>
 
+#include "core/antipodal/antipodal_grasp_sampler.h"
 #include "core/common/result.h"
+#include "core/detection/object_detector.h"
+#include "core/generative/depth_grasp_planner.h"
 #include "core/grasp/gripper.h"
+#include "core/object_segmentation/object_segmenter.h"
 #include "core/planning/tabletop_planner.h"
+#include "core/registration/object_model_builder.h"
+#include "core/tracking/grasp_tracker.h"
 #include "server/demonstration/demonstration_limits.h"
 
 namespace graspd::server {
@@ -39,6 +45,16 @@ struct ServerConfig {
   Gripper default_gripper;                 // members a request leaves at 0
   TabletopPlannerConfig planner;           // pipeline A parameters
   DemonstrationLimits demonstration;       // per AnalyzeDemonstration session
+  // Pipeline B. No detector.weights = no detector: class targets get FAILED_PRECONDITION.
+  DetectorConfig detector;
+  std::string segmentation_table;  // class → method YAML; "" = the built-in COCO table
+  int segmentation_threads = 2;    // objects segmented in parallel per request
+  SegmentationConfig segmentation;
+  AntipodalSamplerConfig antipodal;
+  ObjectModelConfig object_model;  // BuildObjectModel defaults
+  // Pipeline C. No generative.model_dir = the analytic depth planner.
+  GenerativeModelSpec generative;
+  GraspTrackerConfig tracking;  // TrackGrasp defaults
 };
 
 // Worker threads actually started (resolves 0 to the hardware concurrency).

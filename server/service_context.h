@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 
+#include "server/pipeline_models.h"
 #include "server/planning_worker_pool.h"
 #include "server/scene_store.h"
 #include "server/server_config.h"
@@ -34,6 +36,8 @@ struct ServiceContext {
   StructuredLogger& logger;
   ServiceHooks hooks;
   ServiceCounters counters;
+  // Loaded by GraspdServer::Start before the first call; immutable afterwards.
+  std::shared_ptr<const PipelineModels> models;
 };
 
 }  // namespace graspd::server

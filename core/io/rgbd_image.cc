@@ -195,11 +195,11 @@ PointCloud BackProjectRgbd(const RgbdImages& images) {
     const double y_per_z = (v - k.cy_px) / k.fy_px;
     for (std::uint32_t u = 0; u < k.width_px; ++u, ++i) {
       const double z = images.depth.depth_m[i];
-      cloud.points[i] = (z > 0 && std::isfinite(z))
-                            ? Eigen::Vector3f(static_cast<float>(x_per_z[u] * z),
-                                              static_cast<float>(y_per_z * z),
-                                              static_cast<float>(z))
-                            : Eigen::Vector3f(nan, nan, nan);
+      cloud.points[i] =
+          (z > 0 && std::isfinite(z))
+              ? Eigen::Vector3f(static_cast<float>(x_per_z[u] * z), static_cast<float>(y_per_z * z),
+                                static_cast<float>(z))
+              : Eigen::Vector3f(nan, nan, nan);
     }
   }
   if (images.color) {

@@ -37,7 +37,9 @@ struct ColorImage {
 struct DepthImage {
   std::uint32_t width_px = 0, height_px = 0;
   std::vector<float> depth_m;  // width_px * height_px values
-  float at(std::uint32_t u, std::uint32_t v) const { return depth_m[std::size_t{v} * width_px + u]; }
+  float at(std::uint32_t u, std::uint32_t v) const {
+    return depth_m[std::size_t{v} * width_px + u];
+  }
 };
 struct RgbdImages {
   DepthImage depth;

@@ -50,4 +50,22 @@ std::optional<PinholeProjection> EstimateProjection(const PointCloud& cloud) {
   return PinholeProjection{fu.f, fv.f, fu.c, fv.c};
 }
 
+ImageGrasp ProjectGrasp(const Grasp& g, const Gripper& gripper, const PinholeProjection& cam) {
+  const Eigen::Vector3d o = g.X_FG.translation();
+  const Eigen::Vector3d x = g.X_FG.linear().col(0), y = g.X_FG.linear().col(1);
+  ImageGrasp ig;
+  const auto c = cam.Project(o);
+  const auto a = cam.Project(o - 0.5 * g.opening_m * x);
+  const auto b = cam.Project(o + 0.5 * g.opening_m * x);
+  const auto ja = cam.Project(o - 0.5 * gripper.finger_width_m * y);
+  const auto jb = cam.Project(o + 0.5 * gripper.finger_width_m * y);
+  if (!c || !a || !b || !ja || !jb) return ig;
+  ig.center_u_px = c->x();
+  ig.center_v_px = c->y();
+  ig.angle_rad = std::atan2(b->y() - a->y(), b->x() - a->x());
+  ig.width_px = (*b - *a).norm();
+  ig.jaw_length_px = (*jb - *ja).norm();
+  return ig;
+}
+
 }  // namespace graspd

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 
 #include "core/cloud/point_cloud.h"
+#include "core/grasp/grasp.h"
+#include "core/grasp/gripper.h"
 
 namespace graspd {
 
@@ -20,6 +22,10 @@ struct PinholeProjection {
     return Eigen::Vector2d(fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy);
   }
 };
+
+// The grasp drawn in the image: centre, closing-axis angle, opening and jaw
+// (finger width) lengths in pixels; all zero when a point is behind the camera.
+ImageGrasp ProjectGrasp(const Grasp& grasp, const Gripper& gripper, const PinholeProjection& cam);
 
 // std::nullopt for unorganized clouds, too few finite points, or a fit whose
 // residual shows the cloud is not a pinhole image in its own frame.

@@ -72,24 +72,6 @@ std::optional<ImageBox> PixelBounds(const std::vector<std::uint32_t>& cluster,
   return ImageBox{u0, v0, u1 - u0 + 1, v1 - v0 + 1};
 }
 
-ImageGrasp ToImage(const Grasp& g, const Gripper& gripper, const PinholeProjection& cam) {
-  const Eigen::Vector3d o = g.X_FG.translation();
-  const Eigen::Vector3d x = g.X_FG.linear().col(0), y = g.X_FG.linear().col(1);
-  ImageGrasp ig;
-  const auto c = cam.Project(o);
-  const auto a = cam.Project(o - 0.5 * g.opening_m * x);
-  const auto b = cam.Project(o + 0.5 * g.opening_m * x);
-  const auto ja = cam.Project(o - 0.5 * gripper.finger_width_m * y);
-  const auto jb = cam.Project(o + 0.5 * gripper.finger_width_m * y);
-  if (!c || !a || !b || !ja || !jb) return ig;
-  ig.center_u_px = c->x();
-  ig.center_v_px = c->y();
-  ig.angle_rad = std::atan2(b->y() - a->y(), b->x() - a->x());
-  ig.width_px = (*b - *a).norm();
-  ig.jaw_length_px = (*jb - *ja).norm();
-  return ig;
-}
-
 }  // namespace
 
 MaybeError ValidateTabletopConfig(const TabletopPlannerConfig& c) {
@@ -203,6 +185,11 @@ Result<PlanResult> TabletopPlanner::Plan(const PointCloud& cloud, const Tabletop
     if (cloud.organized()) obj.image_box = PixelBounds(cluster, above, cloud.width);
     result.objects.push_back(std::move(obj));
     fits.push_back(fit);
+    if (req.keep_object_points) {
+      std::vector<Eigen::Vector3f>& pts = result.object_points.emplace_back();
+      pts.reserve(cluster.size());
+      for (auto i : cluster) pts.push_back(above.points[i]);
+    }
   }
   clock.Lap("boxes");
 
@@ -220,7 +207,7 @@ Result<PlanResult> TabletopPlanner::Plan(const PointCloud& cloud, const Tabletop
     BoxGraspResult grasps = PlanBoxGrasps(in, req.gripper);
     obj.no_grasp_reason = grasps.no_grasp_reason;
     for (Grasp& g : grasps.grasps) {
-      if (cam) g.image_grasp = ToImage(g, req.gripper, *cam);
+      if (cam) g.image_grasp = ProjectGrasp(g, req.gripper, *cam);
       result.grasps.push_back(std::move(g));
     }
   }

@@ -45,6 +45,7 @@ struct TabletopRequest {
   std::optional<ImageBox> target_image_box;       // organized clouds: objects in this box
   std::size_t max_grasps = 16;
   std::size_t max_objects = 64;
+  bool keep_object_points = false;  // fill PlanResult::object_points (other planners use them)
 };
 
 struct DetectedObject {
@@ -62,6 +63,8 @@ struct DetectedObject {
 struct PlanResult {
   std::vector<DetectedObject> objects;
   std::vector<Grasp> grasps;  // ranked, best first
+  // With keep_object_points: each object's downsampled points, parallel to `objects`.
+  std::vector<std::vector<Eigen::Vector3f>> object_points;
   std::optional<Plane> support_plane;
   std::size_t support_inliers = 0;
   std::size_t input_points = 0;  // finite points in the workspace

@@ -1,7 +1,7 @@
 # server/demonstration: DemonstrationService (pipeline E) — set-up conversion,
 # the session joining markers, glove and analyzer, and the stream reactor.
 graspd_library(graspd_server_demonstration
-  SOURCES pose_conversion.cc glove_track.cc demonstration_setup.cc demonstration_session.cc
+  SOURCES glove_track.cc demonstration_setup.cc demonstration_session.cc
           demonstration_response.cc demonstration_request.cc
           analyze_demonstration_reactor.cc demonstration_service.cc
   PUBLIC_DEPS graspd_proto graspd_proto_convert graspd_core_demonstration graspd_core_markers

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "server/demonstration/pose_conversion.h"
+#include "server/pose_conversion.h"
 
 namespace graspd::server {
 

@@ -1,0 +1,142 @@
+#include "server/track_grasp_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "core/common/stage_timing.h"
+#include "core/generative/depth_grasp_planner.h"
+#include "server/plan_request_conversion.h"
+#include "server/plan_response_conversion.h"
+#include "server/pose_conversion.h"
+#include "server/scene_decoding.h"
+
+namespace graspd::server {
+namespace {
+
+v1::TrackState ToProto(TrackState state) {
+  switch (state) {
+    case TrackState::kAcquiring:
+      return v1::TRACK_STATE_ACQUIRING;
+    case TrackState::kTracking:
+      return v1::TRACK_STATE_TRACKING;
+    case TrackState::kLost:
+      return v1::TRACK_STATE_LOST;
+  }
+  return v1::TRACK_STATE_UNSPECIFIED;
+}
+
+double MedianDepth(const DepthImage& depth) {
+  std::vector<float> valid;
+  valid.reserve(depth.depth_m.size() / 4);
+  for (std::size_t i = 0; i < depth.depth_m.size(); i += 4) {  // every 4th pixel is plenty
+    const float z = depth.depth_m[i];
+    if (z > 0 && std::isfinite(z)) valid.push_back(z);
+  }
+  if (valid.empty()) return std::nan("");
+  auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
+  std::nth_element(valid.begin(), mid, valid.end());
+  return *mid;
+}
+
+void OverrideWindow(std::uint32_t requested, int& target) {
+  if (requested > 0) target = static_cast<int>(std::min<std::uint32_t>(requested, 10'000));
+}
+
+}  // namespace
+
+Result<TrackGraspSession> TrackGraspSession::Create(const v1::TrackGraspSetup& setup,
+                                                    const ServerConfig& config,
+                                                    std::shared_ptr<const PipelineModels> models) {
+  TrackGraspSession s;
+  s.models_ = std::move(models);
+  Result<TargetSpec> target = ConvertTargetSpec(setup.target(), *s.models_, "setup.target");
+  if (!target.ok()) return target.error();
+  s.target_ = std::move(target).value();
+  Result<Gripper> gripper = ConvertGripper(setup.gripper(), config.default_gripper);
+  if (!gripper.ok()) {
+    Error e = gripper.error();
+    e.field = "setup." + e.field;
+    return e;
+  }
+  s.gripper_ = *gripper;
+  GraspTrackerConfig tracking = config.tracking;
+  const v1::TrackingOptions& o = setup.options();
+  OverrideWindow(o.far_window(), tracking.far_window);
+  OverrideWindow(o.near_window(), tracking.near_window);
+  OverrideWindow(o.seen_window(), tracking.seen_window);
+  OverrideWindow(o.min_seen(), tracking.min_seen);
+  if (!std::isfinite(o.near_distance_m()) || o.near_distance_m() < 0) {
+    return InvalidArgument("setup.options.near_distance_m", "must be >= 0 (0 = server default)");
+  }
+  if (o.near_distance_m() > 0) tracking.near_distance_m = o.near_distance_m();
+  if (auto e = ValidateGraspTrackerConfig(tracking)) {
+    e->field = "setup.options." + e->field;
+    return *e;
+  }
+  if (setup.has_table_plane()) {
+    const v1::Vector3& n = setup.table_plane().normal();
+    const Eigen::Vector3d normal(n.x(), n.y(), n.z());
+    if (!normal.allFinite() || normal.norm() < 1e-9 || !std::isfinite(setup.table_plane().d_m())) {
+      return InvalidArgument("setup.table_plane", "normal must be finite and non-zero");
+    }
+    s.table_W_ = Plane{normal.normalized(), setup.table_plane().d_m() / normal.norm()};
+  }
+  s.tracker_.emplace(tracking);
+  s.world_frame_id_ = setup.world_frame_id();
+  return s;
+}
+
+Result<v1::TrackGraspResponse> TrackGraspSession::AddFrame(const v1::TrackFrame& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  v1::TrackGraspResponse response;
+  response.set_frame_index(frame_index_++);
+  Result<Pose> X_WC = FromProtoPose(frame.camera_pose(), "frame.camera_pose");
+  if (!X_WC.ok()) return X_WC.error();
+  Result<RgbdImages> images = DecodeRgbdFrame(frame.rgbd(), "frame.rgbd");
+  if (!images.ok()) return images.error();
+  Result<FoundTarget> found = FindTargetInFrame(target_, *images, *models_, "setup.target");
+  if (!found.ok()) return found.error();
+
+  TrackedFrame tracked;
+  tracked.time_s = frame.time_s();
+  tracked.camera_to_table_m = table_W_ ? std::abs(table_W_->SignedDistance(X_WC->translation()))
+                                       : MedianDepth(images->depth);
+  response.set_camera_to_table_m(tracked.camera_to_table_m);
+  if (found->detection) {
+    ToProtoImageBox(found->detection->box, *response.mutable_target_box());
+    DepthPlanRequest request;
+    request.depth = &images->depth;
+    request.color = images->color ? &*images->color : nullptr;
+    request.intrinsics = images->intrinsics;
+    request.target_box = found->detection->box;
+    request.gripper = gripper_;
+    request.max_grasps = 1;
+    Result<DepthPlanResult> planned = models_->depth_planner().Plan(request);
+    if (!planned.ok()) return planned.error();
+    if (!planned->grasps_C.empty()) {
+      Grasp g = planned->grasps_C.front();
+      g.X_FG = *X_WC * g.X_FG;
+      ToProtoGrasp(g, world_frame_id_, *response.mutable_frame_grasp());
+      tracked.best_grasp_W = std::move(g);
+    } else {
+      response.set_reason(planned->reason);
+    }
+  } else {
+    response.set_reason("the target was not found in this frame");
+  }
+  Result<TrackUpdate> update = tracker_->Add(tracked);
+  if (!update.ok()) return update.error();
+  response.set_state(ToProto(update->state));
+  if (update->averaged_W) {
+    ToProtoGrasp(*update->averaged_W, world_frame_id_, *response.mutable_averaged_grasp());
+  }
+  response.set_averaged_count(static_cast<std::uint32_t>(update->averaged_count));
+  response.set_window(static_cast<std::uint32_t>(update->window));
+  response.set_seen_in_window(static_cast<std::uint32_t>(update->seen_in_window));
+  response.set_ms(MillisecondsSince(start));
+  return response;
+}
+
+}  // namespace graspd::server
