@@ -155,11 +155,16 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   params.hand.finger_thickness = static_cast<float>(g.finger_thickness_m);
   params.hand.palm_depth = static_cast<float>(config.palm_depth_m);
   params.num_orientations = config.num_orientations;
+  // Evenly spaced up to the finger depth less a gap, so that the deepest
+  // hand reaches as far as it can (a cylinder's widest chord lies a radius
+  // behind the sample) without the palm touching the sample.
+  const float palm_gap = std::max(0.003f, static_cast<float>(config.voxel_size_m));
   for (int k = 0; k < config.num_depths; ++k) {
-    // Evenly inside the finger depth: the shallowest barely wraps the
-    // sample, the deepest stops short of touching it with the palm.
-    params.depths.push_back(params.hand.finger_depth * static_cast<float>(k + 1) /
-                            static_cast<float>(config.num_depths + 1));
+    const float depth = params.hand.finger_depth * static_cast<float>(k + 1) /
+                            static_cast<float>(config.num_depths) -
+                        palm_gap;
+    params.depths.push_back(
+        std::max(depth, 0.5f * params.hand.finger_depth / static_cast<float>(config.num_depths)));
   }
   params.min_points = config.min_points_in_closing_region;
   params.max_collision_points = config.max_collision_points;
