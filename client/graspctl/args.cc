@@ -18,6 +18,14 @@ void AddSceneOptions(CLI::App& cmd, SceneSource& scene) {
   cmd.add_option("--seed", scene.example_seed, "noise seed of --example")->capture_default_str();
   cmd.add_flag("--packed", scene.packed,
                "send --cloud as a PackedPointCloud (decoded here) instead of the file bytes");
+  cmd.add_option("--depth", scene.depth_path,
+                 "depth image (16-bit PNG/PGM with --depth-scale, or float TIFF in metres)");
+  cmd.add_option("--color", scene.color_path, "colour image registered to --depth (PNG/JPEG)");
+  cmd.add_option("--intrinsics", scene.intrinsics_path,
+                 "JSON {\"fx\",\"fy\",\"cx\",\"cy\",\"width\",\"height\"} of --depth");
+  cmd.add_option("--depth-scale", scene.depth_scale_m, "metres per unit of 16-bit depth")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 struct PlanText {
@@ -26,9 +34,12 @@ struct PlanText {
 
 void AddPlanOptions(CLI::App& cmd, PlanArgs& plan, PlanText& text) {
   AddSceneOptions(cmd, plan.scene);
-  cmd.add_option("--planner", plan.planner, "box | auto")
-      ->check(CLI::IsMember({"box", "auto"}))
+  cmd.add_option("--planner", plan.planner, "box | auto | antipodal | generative")
+      ->check(CLI::IsMember({"box", "auto", "antipodal", "generative"}))
       ->capture_default_str();
+  cmd.add_option("--target", plan.target,
+                 "plan for the most confident detection of this class (e.g. bottle); needs "
+                 "--depth and --color and a server with a detector");
   cmd.add_option("--roi", text.roi,
                  "workspace box xmin,ymin,zmin,xmax,ymax,zmax in the cloud frame (m)");
   cmd.add_option("--gripper", text.gripper,
@@ -45,10 +56,24 @@ void AddPlanOptions(CLI::App& cmd, PlanArgs& plan, PlanText& text) {
 // Converts the comma lists and checks the scene source; "" when all is well.
 std::string FinishPlan(PlanArgs& plan, const PlanText& text, bool allow_png) {
   const SceneSource& s = plan.scene;
-  const int sources =
-      (s.cloud_path.empty() ? 0 : 1) + (s.scene_name.empty() ? 0 : 1) + (s.example ? 1 : 0);
-  if (sources != 1) return UsageError("exactly one of --cloud, --scene, --example is required");
+  const int sources = (s.cloud_path.empty() ? 0 : 1) + (s.scene_name.empty() ? 0 : 1) +
+                      (s.example ? 1 : 0) + (s.depth_path.empty() ? 0 : 1);
+  if (sources != 1) {
+    return UsageError("exactly one of --cloud, --scene, --example, --depth is required");
+  }
   if (s.packed && s.cloud_path.empty()) return UsageError("--packed: needs --cloud");
+  if (!s.depth_path.empty() && s.intrinsics_path.empty()) {
+    return UsageError("--depth: needs --intrinsics");
+  }
+  if (s.depth_path.empty() && (!s.color_path.empty() || !s.intrinsics_path.empty())) {
+    return UsageError("--color/--intrinsics: need --depth");
+  }
+  if (!plan.target.empty() && s.color_path.empty()) {
+    return UsageError("--target: needs --depth and --color (the detector looks at the colour)");
+  }
+  if (plan.planner == "generative" && s.depth_path.empty()) {
+    return UsageError("--planner generative: needs --depth");
+  }
   std::string why;
   if (!text.roi.empty()) {
     auto v = ParseNumberList(text.roi, 6, 6, &why);
@@ -149,6 +174,7 @@ ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv) {
   bench->add_flag("--json", a.bench.json, "print the report as JSON");
 
   CLI::App* demo = AddDemoCommand(app, a.demo);
+  CLI::App* eval_cornell = AddEvalCornellCommand(app, a.eval_cornell);
 
   ParseOutcome outcome;
   try {
@@ -178,6 +204,9 @@ ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv) {
   } else if (demo->parsed()) {
     a.command = Command::kDemo;
     problem = CheckDemoArgs(a.demo);
+  } else if (eval_cornell->parsed()) {
+    a.command = Command::kEvalCornell;
+    problem = CheckEvalCornellArgs(a.eval_cornell);
   } else {
     a.command = Command::kBench;
     problem = FinishPlan(a.bench.plan, bench_text, false);

@@ -13,10 +13,11 @@
 #include <Eigen/Core>
 
 #include "client/graspctl/demo_args.h"
+#include "client/graspctl/eval_cornell_args.h"
 
 namespace graspd::graspctl {
 
-enum class Command { kHealth, kPlan, kUpload, kMakeScene, kBench, kDemo };
+enum class Command { kHealth, kPlan, kUpload, kMakeScene, kBench, kDemo, kEvalCornell };
 
 // Where the scene of a plan or bench comes from: exactly one is set.
 struct SceneSource {
@@ -25,11 +26,18 @@ struct SceneSource {
   bool example = false;    // the built-in synthetic tabletop
   std::uint64_t example_seed = 7;
   bool packed = false;  // send --cloud as a PackedPointCloud instead of file bytes
+  // An RGB-D frame (client/graspctl/rgbd_files.h): depth image, optional
+  // registered colour, intrinsics JSON {"fx","fy","cx","cy","width","height"}.
+  std::string depth_path;
+  std::string color_path;
+  std::string intrinsics_path;
+  double depth_scale_m = 0.001;  // metres per unit of 16-bit depth
 };
 
 struct PlanArgs {
   SceneSource scene;
-  std::string planner = "box";               // box | auto
+  std::string planner = "box";               // box | auto | antipodal | generative
+  std::string target;                        // a detector class (needs an RGB-D scene)
   std::optional<std::array<double, 6>> roi;  // xmin,ymin,zmin,xmax,ymax,zmax (m)
   // max_opening_m[,finger_depth_m,finger_width_m,finger_thickness_m,opening_margin_m,max_force_n]
   std::vector<double> gripper;
@@ -69,6 +77,7 @@ struct GraspctlArgs {
   MakeSceneArgs make_scene;
   BenchArgs bench;
   DemoArgs demo;
+  EvalCornellArgs eval_cornell;
 };
 
 struct ParseOutcome {

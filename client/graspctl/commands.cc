@@ -47,6 +47,8 @@ int RunGraspctl(const GraspctlArgs& args, std::ostream& out, std::ostream& err) 
       return RunBenchCommand(args, out, err);
     case Command::kDemo:
       return RunDemo(args, out, err);
+    case Command::kEvalCornell:
+      return RunEvalCornell(args, out, err);
   }
   return kExitUsage;
 }

@@ -22,6 +22,7 @@ int RunUpload(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
 int RunMakeScene(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
 int RunBenchCommand(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
 int RunDemo(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
+int RunEvalCornell(const GraspctlArgs& args, std::ostream& out, std::ostream& err);
 
 // "error: INVALID_ARGUMENT: field: message" for a local error.
 int ReportLocalError(const Error& error, std::ostream& err);

@@ -4,6 +4,10 @@ graspd_test(client_graspctl_test
   SOURCES graspctl_args_test.cc response_json_test.cc render_test.cc plan_request_test.cc
   DEPS graspd_graspctl opencv_imgcodecs nlohmann_json::nlohmann_json)
 
+graspd_test(client_eval_cornell_test SOURCES eval_cornell_test.cc
+            DEPS graspd_graspctl nlohmann_json::nlohmann_json)
+target_compile_definitions(client_eval_cornell_test PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
+
 # Against a real in-process server: only once the server library exists.
 if(TARGET graspd_server_lib)
   graspd_test(client_server_test
