@@ -1,5 +1,10 @@
 #include "core/object_segmentation/method_input.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
 namespace graspd::internal {
 
 PointCloud SubsetCloud(const MethodInput& input, const std::vector<std::uint32_t>& indices) {
@@ -38,6 +43,26 @@ std::vector<std::uint32_t> PointsInBand(const std::vector<Eigen::Vector3f>& poin
   return out;
 }
 
+double MinorInPlaneStdDev(const std::vector<Eigen::Vector3f>& points,
+                          const std::vector<std::uint32_t>& indices,
+                          const Eigen::Vector3d& normal) {
+  if (indices.size() < 3) return 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const std::uint32_t i : indices) mean += points[i].cast<double>();
+  mean /= static_cast<double>(indices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const std::uint32_t i : indices) {
+    const Eigen::Vector3d d = points[i].cast<double>() - mean;
+    covariance += d * d.transpose();
+  }
+  covariance /= static_cast<double>(indices.size());
+  const Eigen::Matrix3d in_plane = Eigen::Matrix3d::Identity() - normal * normal.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(in_plane * covariance * in_plane,
+                                                              Eigen::EigenvaluesOnly);
+  // Ascending: ~0 along the normal, then the minor and major in-plane spreads.
+  return std::sqrt(std::max(0.0, solver.eigenvalues()[1]));
+}
+
 std::optional<PlaneSegment> FitObjectPlane(const MethodInput& input, PlaneAxisConstraint constraint,
                                            const Eigen::Vector3d& axis,
                                            const SegmentationContext& context,
@@ -62,9 +87,16 @@ std::optional<PlaneSegment> FitObjectPlane(const MethodInput& input, PlaneAxisCo
     *reason = "no " + what + " with at least " + std::to_string(min_inliers) + " inliers";
     return std::nullopt;
   }
-  return PlaneSegment{
-      OrientTowards(PlaneFromCoefficients(fit->coefficients), context.sensor_origin_F),
-      std::move(fit->inliers)};
+  const Plane plane =
+      OrientTowards(PlaneFromCoefficients(fit->coefficients), context.sensor_origin_F);
+  // Three nearly collinear samples give a plane of any tilt through another
+  // surface; its inliers are then a strip one band wide, not a plane.
+  if (MinorInPlaneStdDev(input.points, fit->inliers, plane.normal) <
+      0.5 * config.plane_distance_m) {
+    *reason = "no " + what + ": the best candidate only crosses another surface";
+    return std::nullopt;
+  }
+  return PlaneSegment{plane, std::move(fit->inliers)};
 }
 
 }  // namespace graspd::internal

@@ -42,9 +42,16 @@ struct PlaneSegment {
   std::vector<std::uint32_t> inliers;  // ascending
 };
 
+// The smaller in-plane standard deviation of points `indices` about their
+// mean: how wide the point set is within the plane of `normal` (unit).
+double MinorInPlaneStdDev(const std::vector<Eigen::Vector3f>& points,
+                          const std::vector<std::uint32_t>& indices, const Eigen::Vector3d& normal);
+
 // The dominant plane of `input` under `constraint` about `axis` (PCL RANSAC
 // with config.plane_distance_m, ransac_iterations, seed, max_axis_tilt_deg),
-// or std::nullopt with `reason` set when none has config.min_model_inliers.
+// or std::nullopt with `reason` set when none has config.min_model_inliers,
+// or when the best one's inliers are a strip (in-plane minor standard
+// deviation below plane_distance_m / 2: a plane crossing another surface).
 std::optional<PlaneSegment> FitObjectPlane(const MethodInput& input, PlaneAxisConstraint constraint,
                                            const Eigen::Vector3d& axis,
                                            const SegmentationContext& context,

@@ -5,7 +5,9 @@
 // context.up_F (SACMODEL_PARALLEL_PLANE about up; the dominant plane without
 // up_F); the handle is the largest Euclidean cluster (handle_cluster_tolerance_m,
 // at least min_handle_points) of the non-inliers on the sensor's side of the
-// plane at a distance in (handle_min_distance_m, handle_max_distance_m].
+// plane at a distance in (handle_min_distance_m, handle_max_distance_m] whose
+// projection onto the plane lands on (or one handle_cluster_tolerance_m cell
+// next to) the plane's inliers, so a floor or shelf in front is no handle.
 // ObjectSegment::points = plane inliers + handle; ::handle = the handle only
 // (empty with a reason when there is none, which is not a failure).
 // Input: finite, downsampled points in F. Never fails: a model that does not
