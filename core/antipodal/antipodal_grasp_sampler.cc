@@ -195,9 +195,8 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   // and not below the clearance band (the plane test already excludes any
   // box that could hold those).
   std::vector<Eigen::Vector3f> obstacles;
-  HandEvaluator probe(params, object, object, object_tree, nullptr, nullptr);
   if (request.scene != nullptr) {
-    const float reach = probe.gather_radius();
+    const float reach = HandEvaluator::GatherRadius(params);
     const Eigen::Vector3f box_lo = lo.array() - reach, box_hi = hi.array() + reach;
     SampledPoints near;
     for (std::size_t i = 0; i < request.scene->size(); ++i) {

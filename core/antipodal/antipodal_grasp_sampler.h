@@ -8,6 +8,46 @@
 // contacts on both jaws are antipodal within the friction cone, then score
 // and rank. Frames: everything in the cloud frame F; grasp frames follow
 // core/grasp/grasp.h. Deterministic for a given seed. Thread-safe.
+//
+// The hand, in the grasp frame G (+z approach into the object, +x closing):
+// the origin is midway between the fingertips, i.e. at the fingers' far end
+// along the approach; the fingers span z in [-finger_depth_m, 0], the palm
+// z in [-finger_depth_m - palm_depth_m, -finger_depth_m); the inner finger
+// faces sit at x = ±opening_m / 2, each finger finger_thickness_m thick along
+// x and finger_width_m wide along y. The opening is the extent along x of the
+// object points between the fully opened fingers plus the gripper's
+// opening_margin_m, and the hand is centred on them along x.
+//
+// Steps and choices:
+// - object and scene are voxel-downsampled (voxel_size_m); non-finite points
+//   are skipped; scene points farther from the object than a hand reaches,
+//   within one voxel (at least 2 mm) of an object point (the object itself),
+//   or below the support clearance band are dropped (the plane test covers
+//   those);
+// - normals: PCA over normal_radius_m, signed towards sensor_origin_F, or away
+//   from the object's centroid when the sensor lies inside the object's
+//   bounds (a complete model centred on the origin, like GPD's krylon.pcd);
+// - at each sample, approach = -normal; orientations k·180°/num_orientations
+//   about it, starting with the closing axis across the curvature axis;
+//   fingertip depths past the sample: finger_depth·k/num_depths less a 3 mm
+//   (or one voxel) gap before the palm;
+// - "up" is the support plane's normal on the object's side; without a plane,
+//   the direction from the object towards the sensor (when outside), else +z
+//   of F. An approach may point up by at most 10° (none come from below);
+//   every finger and palm box stays support_clearance_m above the plane;
+// - no more than max_collision_points points in the fingers and palm, and no
+//   scene (non-object) points between the fingers;
+// - antipodal: at each jaw, at least half of the object points within 3 mm (or
+//   1.5 voxels) of the extreme along x have normals within atan(mu) of the
+//   closing axis. Normal signs are not used there (silhouette normals are
+//   ambiguous); the jaw's side follows from the extreme;
+// - score in [0, 1] = 0.35 antipodality (mean |n·x| of the contacts, the worse
+//   jaw) + 0.25 finger depth on the object + 0.1 centring across the finger
+//   width + 0.3 approach alignment (the better of top-down against "up" and
+//   along the line of sight from the sensor);
+// - ranked best first (ties in sampling order), near duplicates dropped
+//   (dedupe_*), at most max_grasps. approach = kTop when the approach is
+//   within 45° of -up, else kSide. force_n = gripper.max_force_n.
 
 #include <cstdint>
 #include <optional>
@@ -59,14 +99,17 @@ struct AntipodalResult {
   std::size_t rejected_too_few_points = 0;
   std::size_t rejected_not_antipodal = 0;
   std::size_t rejected_too_wide = 0;
-  std::vector<StageTiming> timings;  // normals, sampling, evaluation, ranking
+  std::vector<StageTiming> timings;  // prepare, normals, sampling, evaluation, ranking
   std::string reason;                // why there are no grasps, when there are none
 };
 
-// INVALID_ARGUMENT naming "object" / "gripper.<member>" / the config member
-// for a missing or inconsistent cloud, an invalid gripper or config.
-// DEADLINE_EXCEEDED / CANCELLED when `stop` fires. Too few object points is OK
-// with no grasps and a reason.
+// INVALID_ARGUMENT naming "object" / "scene" / "support_plane" /
+// "sensor_origin" / "gripper.<member>" / the config member for a missing or
+// inconsistent cloud, a non-finite or zero plane, an invalid gripper or
+// config. DEADLINE_EXCEEDED / CANCELLED (from `stop`, polled between stages
+// and every 16 samples, i.e. every few hundred hands) when `stop` fires. Too
+// few object points, or no hand passing, is OK with no grasps and a reason.
+// Cost: O(samples · orientations · points within a hand's reach of a sample).
 Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
                                               const AntipodalSamplerConfig& config,
                                               const StopToken& stop = {});

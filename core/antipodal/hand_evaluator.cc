@@ -29,17 +29,21 @@ HandEvaluator::HandEvaluator(HandSearchParams params,
       object_tree_(object_tree),
       obstacle_points_(obstacle_points),
       obstacle_tree_(obstacle_tree) {
-  const HandGeometry& h = params_.hand;
+  gather_radius_ = GatherRadius(params_);
+}
+
+float HandEvaluator::GatherRadius(const HandSearchParams& params) {
+  const HandGeometry& h = params.hand;
   float d_min = 0, d_max = 0;
-  if (!params_.depths.empty()) {
-    d_min = *std::min_element(params_.depths.begin(), params_.depths.end());
-    d_max = *std::max_element(params_.depths.begin(), params_.depths.end());
+  if (!params.depths.empty()) {
+    d_min = *std::min_element(params.depths.begin(), params.depths.end());
+    d_max = *std::max_element(params.depths.begin(), params.depths.end());
   }
   // The centred fingers never reach past max_opening/2 + margin/2 + thickness.
   const float x = h.max_opening / 2 + h.opening_margin / 2 + h.finger_thickness;
   const float y = h.finger_width / 2;
   const float z = std::max(std::abs(d_max), std::abs(h.finger_depth + h.palm_depth - d_min));
-  gather_radius_ = std::sqrt(x * x + y * y + z * z);
+  return std::sqrt(x * x + y * y + z * z);
 }
 
 void HandEvaluator::EvaluateSample(std::uint32_t sample, const LocalSurfaceFrame& frame,

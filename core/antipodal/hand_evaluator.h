@@ -77,7 +77,7 @@ class HandEvaluator {
                       std::vector<HandCandidate>* out, HandCounters* counters);
 
   // Radius around a sample that holds every box of every hypothesis.
-  float gather_radius() const { return gather_radius_; }
+  static float GatherRadius(const HandSearchParams& params);
 
  private:
   struct LocalPoint {
