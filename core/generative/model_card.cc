@@ -19,13 +19,13 @@ template <typename T>
 MaybeError Read(const YAML::Node& section, const std::string& section_name, const char* key, T* out,
                 bool required = false) {
   const std::string where = section_name.empty() ? key : section_name + "." + key;
-  const YAML::Node node = section ? section[key] : YAML::Node();
-  if (!node) {
+  // (A default-constructed YAML::Node is a defined null, so test the section first.)
+  if (!section || !section[key]) {
     if (required) return CardError(where + ": missing");
     return std::nullopt;
   }
   try {
-    *out = node.as<T>();
+    *out = section[key].as<T>();
   } catch (const YAML::Exception&) {
     return CardError(where + ": wrong type");
   }
@@ -33,7 +33,7 @@ MaybeError Read(const YAML::Node& section, const std::string& section_name, cons
 }
 
 MaybeError ParseChannels(const YAML::Node& input, GenerativeModelCard* card) {
-  const YAML::Node node = input ? input["channels"] : YAML::Node();
+  const YAML::Node node = input ? input["channels"] : YAML::Node(YAML::NodeType::Undefined);
   if (!node || !node.IsSequence() || node.size() == 0) {
     return CardError("input.channels: a non-empty list of depth, red, green, blue is required");
   }
@@ -104,13 +104,15 @@ Result<GenerativeModelCard> ParseModelCard(const std::string& yaml_text) {
   }
   if (!root.IsMap()) return CardError("the card must be a YAML mapping");
   GenerativeModelCard c;
-  const YAML::Node input = root["input"], norm = root["normalisation"], out = root["outputs"],
-                   post = root["postprocess"];
+  // Look-ups through a const node: the non-const operator[] inserts missing keys.
+  const YAML::Node& card = root;
+  const YAML::Node input = card["input"], norm = card["normalisation"], out = card["outputs"],
+                   post = card["postprocess"];
   if (!input || !out) return CardError("input and outputs sections are required");
   std::string convention = "image_y_up";
   for (MaybeError e : {
-           Read(root, "", "name", &c.name, true),
-           Read(root, "", "model_file", &c.model_file),
+           Read(card, "", "name", &c.name, true),
+           Read(card, "", "model_file", &c.model_file),
            Read(input, "input", "name", &c.input_name, true),
            Read(input, "input", "width", &c.input_width_px, true),
            Read(input, "input", "height", &c.input_height_px, true),

@@ -43,7 +43,8 @@ TEST(CornellScoreTest, AnalyticPlannerDoesNotRegress) {
   ASSERT_TRUE(report.ok()) << report.error().ToString();
   Print(*report);
   EXPECT_EQ(report->samples, 50u);
-  EXPECT_GE(report->success_rate, 0.0);
+  // Measured 31/50 (62 %) with the crop protocol; a small margin for platform noise.
+  EXPECT_GE(report->correct, 29u);
 }
 
 }  // namespace
