@@ -1,5 +1,6 @@
-#Antipodal grasp sampling(pipeline B) : PCA normals on the project's kd-tree,
-#hand hypotheses, ranking.No PCL.
-graspd_library(graspd_core_antipodal SOURCES antipodal_grasp_sampler.cc surface_normals
-                   .cc hand_evaluator.cc grasp_ranking.cc PUBLIC_DEPS graspd_core_common
-                       graspd_core_grasp PRIVATE_DEPS graspd_core_mesh graspd_core_segmentation)
+# Antipodal grasp sampling (pipeline B): PCA normals on the project's kd-tree,
+# hand hypotheses, ranking. No PCL.
+graspd_library(graspd_core_antipodal
+  SOURCES antipodal_grasp_sampler.cc surface_normals.cc hand_evaluator.cc grasp_ranking.cc
+  PUBLIC_DEPS graspd_core_common graspd_core_grasp
+  PRIVATE_DEPS graspd_core_mesh graspd_core_segmentation)
