@@ -67,6 +67,11 @@ SupportSurface FitSupport(const cv::Mat& depth_m, double tolerance_m) {
   SupportSurface best;
   best.scale = std::max(1, std::max(depth_m.cols, depth_m.rows));
   if (samples.size() < 3) return best;
+  // Hypotheses are scored on at most ~1500 of the samples (plenty for a
+  // support that fills much of the view); the refits use them all.
+  std::vector<Sample> scoring;
+  const std::size_t stride = std::max<std::size_t>(1, samples.size() / 1500);
+  for (std::size_t i = 0; i < samples.size(); i += stride) scoring.push_back(samples[i]);
   std::mt19937 rng(7);
   std::uniform_int_distribution<std::size_t> pick(0, samples.size() - 1);
   double best_score = -1e18;
@@ -79,7 +84,7 @@ SupportSurface FitSupport(const cv::Mat& depth_m, double tolerance_m) {
     SupportSurface plane = best;
     plane.k = cv::Vec6d(abc[0], abc[1], abc[2], 0, 0, 0);
     double score = 0;
-    for (const Sample& s : samples) {
+    for (const Sample& s : scoring) {
       const double res = s.z - plane.DepthAt(s.u, s.v);
       if (std::abs(res) < tolerance_m) {
         score += 1;
@@ -166,6 +171,53 @@ void ScanRows(const cv::Mat& canvas, const AnalyticMapOptions& o, cv::Mat* quali
   }
 }
 
+// For each closing direction, the scan of the rotated labels; each pixel keeps
+// the direction with the best quality × (narrowest run / this run)².
+void DirectionalMaps(const cv::Mat& labelled, const AnalyticMapOptions& o, cv::Mat* quality_out,
+                     cv::Mat* angle_out, cv::Mat* width_out) {
+  const double diagonal = std::hypot(labelled.cols, labelled.rows);
+  const int side = static_cast<int>(std::ceil(diagonal)) + 4;
+  const cv::Point2f centre(0.5f * (labelled.cols - 1), 0.5f * (labelled.rows - 1));
+  const int n = std::max(1, o.angles);
+  std::vector<cv::Mat> quality(n), width(n);
+  for (int k = 0; k < n; ++k) {
+    const double theta = std::numbers::pi * k / n;
+    // Maps the closing direction (cos θ, sin θ) to canvas +x.
+    cv::Mat m = cv::getRotationMatrix2D(centre, theta * 180.0 / std::numbers::pi, 1.0);
+    m.at<double>(0, 2) += 0.5 * (side - 1) - centre.x;
+    m.at<double>(1, 2) += 0.5 * (side - 1) - centre.y;
+    cv::Mat canvas, q, w;
+    cv::warpAffine(labelled, canvas, m, cv::Size(side, side), cv::INTER_NEAREST,
+                   cv::BORDER_CONSTANT, cv::Scalar(kOutside));
+    ScanRows(canvas, o, &q, &w);
+    cv::warpAffine(q, quality[k], m, labelled.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP);
+    cv::warpAffine(w, width[k], m, labelled.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP);
+  }
+  for (int v = 0; v < labelled.rows; ++v) {
+    for (int u = 0; u < labelled.cols; ++u) {
+      float narrowest = 0;
+      for (int k = 0; k < n; ++k) {
+        const float w = width[k].at<float>(v, u);
+        if (w > 0 && (narrowest == 0 || w < narrowest)) narrowest = w;
+      }
+      if (narrowest == 0) continue;
+      float best = 0;
+      for (int k = 0; k < n; ++k) {
+        const float w = width[k].at<float>(v, u);
+        if (w <= 0) continue;
+        const float ratio = narrowest / w;
+        const float q = quality[k].at<float>(v, u) * ratio * ratio;
+        if (q > best) {
+          best = q;
+          quality_out->at<float>(v, u) = q;
+          angle_out->at<float>(v, u) = static_cast<float>(std::numbers::pi * k / n);
+          width_out->at<float>(v, u) = w;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 AnalyticMaps ComputeAnalyticMaps(const cv::Mat& depth_m, const AnalyticMapOptions& o) {
@@ -182,52 +234,18 @@ AnalyticMaps ComputeAnalyticMaps(const cv::Mat& depth_m, const AnalyticMapOption
   }
   maps.object_mask = ObjectMask(maps.height_m, o);
 
-  cv::Mat labelled(depth_m.size(), CV_8U, cv::Scalar(kBackground));
-  labelled.setTo(kObject, maps.object_mask);
-  const double diagonal = std::hypot(depth_m.cols, depth_m.rows);
-  const int side = static_cast<int>(std::ceil(diagonal)) + 4;
-  const cv::Point2f centre(0.5f * (depth_m.cols - 1), 0.5f * (depth_m.rows - 1));
-  const int n = std::max(1, o.angles);
-  std::vector<cv::Mat> quality(n), width(n);
-  for (int k = 0; k < n; ++k) {
-    const double theta = std::numbers::pi * k / n;
-    // Maps the closing direction (cos θ, sin θ) to canvas +x.
-    cv::Mat m = cv::getRotationMatrix2D(centre, theta * 180.0 / std::numbers::pi, 1.0);
-    m.at<double>(0, 2) += 0.5 * (side - 1) - centre.x;
-    m.at<double>(1, 2) += 0.5 * (side - 1) - centre.y;
-    cv::Mat canvas, q, w;
-    cv::warpAffine(labelled, canvas, m, cv::Size(side, side), cv::INTER_NEAREST,
-                   cv::BORDER_CONSTANT, cv::Scalar(kOutside));
-    ScanRows(canvas, o, &q, &w);
-    cv::warpAffine(q, quality[k], m, depth_m.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP);
-    cv::warpAffine(w, width[k], m, depth_m.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP);
-  }
   maps.quality = cv::Mat(depth_m.size(), CV_32F, cv::Scalar(0));
   maps.angle_rad = cv::Mat(depth_m.size(), CV_32F, cv::Scalar(0));
   maps.width_px = cv::Mat(depth_m.size(), CV_32F, cv::Scalar(0));
-  for (int v = 0; v < depth_m.rows; ++v) {
-    for (int u = 0; u < depth_m.cols; ++u) {
-      float narrowest = 0;
-      for (int k = 0; k < n; ++k) {
-        const float w = width[k].at<float>(v, u);
-        if (w > 0 && (narrowest == 0 || w < narrowest)) narrowest = w;
-      }
-      if (narrowest == 0) continue;
-      float best = 0;
-      for (int k = 0; k < n; ++k) {
-        const float w = width[k].at<float>(v, u);
-        if (w <= 0) continue;
-        const float ratio = narrowest / w;
-        const float q = quality[k].at<float>(v, u) * ratio * ratio;
-        if (q > best) {
-          best = q;
-          maps.quality.at<float>(v, u) = q;
-          maps.angle_rad.at<float>(v, u) = static_cast<float>(std::numbers::pi * k / n);
-          maps.width_px.at<float>(v, u) = w;
-        }
-      }
-    }
-  }
+  // Only the objects' bounding box (plus background around it) needs scanning.
+  cv::Rect roi = cv::boundingRect(maps.object_mask);
+  if (roi.empty()) return maps;
+  roi = cv::Rect(roi.x - 4, roi.y - 4, roi.width + 8, roi.height + 8) &
+        cv::Rect(0, 0, depth_m.cols, depth_m.rows);
+  cv::Mat labelled(roi.size(), CV_8U, cv::Scalar(kBackground));
+  labelled.setTo(kObject, maps.object_mask(roi));
+  cv::Mat quality = maps.quality(roi), angle = maps.angle_rad(roi), width = maps.width_px(roi);
+  DirectionalMaps(labelled, o, &quality, &angle, &width);
   return maps;
 }
 
