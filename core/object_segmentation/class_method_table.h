@@ -17,14 +17,19 @@ namespace graspd {
 
 class ClassMethodTable {
  public:
-  // The compiled-in COCO table.
+  // The compiled-in COCO table (parsed once, on first use).
   static const ClassMethodTable& BuiltIn();
-  // INVALID_ARGUMENT naming `source` (and the line or key) for YAML that does
-  // not parse, an unknown method name or a missing `classes` map.
+  // INVALID_ARGUMENT with field = `source` and a message naming the line and
+  // key ("line 12: classes.dog: unknown segmentation method \"cylindre\" ...")
+  // for YAML that does not parse, a top level that is not a map, an unknown
+  // top-level key, a missing or non-map `classes`, a class listed twice, or
+  // an unknown method name. `default` is optional (region_growing).
   static Result<ClassMethodTable> Parse(std::string_view yaml_text, const std::string& source);
+  // Parse on the file's text; INVALID_ARGUMENT naming `path` when it cannot be read.
   static Result<ClassMethodTable> LoadFile(const std::string& path);
 
-  // The method for `class_name`; the table's default for a class it lacks.
+  // The method for `class_name` (exact, case-sensitive, as the detector's
+  // names file spells it); the table's default for a class it lacks.
   SegmentationMethod MethodFor(std::string_view class_name) const;
   bool Contains(std::string_view class_name) const;
   // A copy with `overrides` applied on top (class → method).

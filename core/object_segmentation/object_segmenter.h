@@ -37,11 +37,13 @@ std::optional<SegmentationMethod> ParseSegmentationMethod(std::string_view name)
 
 struct SegmentationContext {
   Eigen::Vector3d sensor_origin_F = Eigen::Vector3d::Zero();
-  // Unit "up" (against gravity) in F, when known; horizontal / vertical tests
-  // and the tabletop method use it. Without it, the tabletop method falls back
-  // to support_plane_F and the horizontal / vertical tests are skipped.
+  // "Up" (against gravity) in F, when known (any length; normalised): the
+  // horizontal / vertical constraints of methods 2 and 3, and method 4's
+  // support fit when support_plane_F is absent. Without it those constraints
+  // are skipped (the dominant plane of any orientation).
   std::optional<Eigen::Vector3d> up_F;
-  // The scene's support plane (table), when already estimated on the whole scene.
+  // The scene's support plane (table), when already estimated on the whole
+  // scene: method 4's support, and dropped before methods 5–7.
   std::optional<Plane> support_plane_F;
 };
 
@@ -107,17 +109,27 @@ struct ObjectSegment {
   std::string reason;                // why `points` (or `handle`) is empty, when it is
 };
 
-// Method 2 without up_F, and methods 1, 3 without up_F, fit the dominant
-// plane; method 4 uses support_plane_F, else the dominant horizontal plane
-// (with up_F), else the dominant plane of the labelled cloud. RANSAC is PCL's
-// (sample consensus models + RandomSampleConsensus, as pcl::SACSegmentation
-// with optimised coefficients) with its generator seeded from config.seed, so
-// results are repeatable and independent of the calling thread.
+// Segments one labelled cloud (frame F) by `method`. Every method but kNone
+// runs on the finite points after a voxel grid of config.voxel_size_m
+// (centroids, as pcl::VoxelGrid); methods 5–7 first drop the support plane's
+// points (SegmentationConfig::drop_support_points). Planes: method 1 fits the
+// dominant plane; 2 and 3 constrain it to vertical / horizontal about up_F
+// (the dominant plane without up_F); 4 uses support_plane_F, else the
+// dominant horizontal plane (with up_F), else the dominant plane. A plane
+// whose inliers are only a strip one band wide (RANSAC through another
+// surface) is no plane. RANSAC is PCL's (sample consensus models +
+// RandomSampleConsensus, as pcl::SACSegmentation with optimised
+// coefficients) with each model's generator reseeded from config.seed, so a
+// result depends only on the input, never on the thread or earlier calls.
+//
 // A model that does not fit (no cylinder within the radius bounds, no plane)
 // is not an error: `points` is empty and `reason` says why. INVALID_ARGUMENT
-// naming `field` for an inconsistent cloud, "segmentation.<key>" for a bad
-// config, "segmentation_context.<key>" for a non-finite or zero up_F /
-// support plane normal. Never throws (PCL exceptions become kInternal).
+// naming `field` for an inconsistent cloud (`field`.method for a method value
+// outside the enum), "segmentation.<key>" for a bad config,
+// "segmentation_context.<key>" for a non-finite sensor origin or a non-finite
+// or zero up_F / support plane normal (non-unit ones are normalised). Never
+// throws: an exception inside PCL becomes kInternal naming `field`.
+// Thread-safe; typically 1–10 ms for a 2–5k-point box crop.
 Result<ObjectSegment> SegmentObject(const PointCloud& labelled_cloud, SegmentationMethod method,
                                     const SegmentationContext& context,
                                     const SegmentationConfig& config,
