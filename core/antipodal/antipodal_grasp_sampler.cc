@@ -225,16 +225,18 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   NormalOrientation orientation;
   orientation.reference = sensor_inside ? centroid : sensor;
   orientation.away_from_reference = sensor_inside;
-  const std::vector<Eigen::Vector3f> normals =
-      EstimateSurfaceNormals(object_tree, object, normal_radius, orientation);
+  // Computed on first use: only near the samples and at the contacts.
+  LazySurfaceNormals normals(object_tree, object, normal_radius, orientation);
   end_stage("normals");
   if (auto e = stop.Check("sampling")) return *e;
 
-  // --- Samples.
-  std::vector<std::uint32_t> samples = ShuffledIndices(object.size(), config.seed);
-  std::erase_if(samples, [&](std::uint32_t i) { return normals[i].squaredNorm() < 0.5f; });
-  if (samples.size() > static_cast<std::size_t>(config.num_samples)) {
-    samples.resize(static_cast<std::size_t>(config.num_samples));
+  // --- Samples: the first num_samples points, in seeded order, with a normal.
+  const std::vector<std::uint32_t> order = ShuffledIndices(object.size(), config.seed);
+  std::vector<std::uint32_t> samples;
+  samples.reserve(std::min(order.size(), static_cast<std::size_t>(config.num_samples)));
+  for (std::uint32_t i : order) {
+    if (samples.size() >= static_cast<std::size_t>(config.num_samples)) break;
+    if (normals[i].squaredNorm() > 0.5f) samples.push_back(i);
   }
   end_stage("sampling");
 

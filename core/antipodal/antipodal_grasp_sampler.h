@@ -27,6 +27,8 @@
 // - normals: PCA over normal_radius_m, signed towards sensor_origin_F, or away
 //   from the object's centroid when the sensor lies inside the object's
 //   bounds (a complete model centred on the origin, like GPD's krylon.pcd);
+//   computed on first use (near the samples and at the contacts only), so
+//   their cost shows in the sampling and evaluation timings;
 // - at each sample, approach = -normal; orientations k·180°/num_orientations
 //   about it, starting with the closing axis across the curvature axis;
 //   fingertip depths past the sample: finger_depth·k/num_depths less a 3 mm

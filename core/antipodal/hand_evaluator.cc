@@ -19,8 +19,7 @@ constexpr float kWeightAntipodal = 0.35f, kWeightDepth = 0.25f, kWeightCentre = 
 
 HandEvaluator::HandEvaluator(HandSearchParams params,
                              const std::vector<Eigen::Vector3f>& object_points,
-                             const std::vector<Eigen::Vector3f>& object_normals,
-                             const PointKdTree& object_tree,
+                             LazySurfaceNormals& object_normals, const PointKdTree& object_tree,
                              const std::vector<Eigen::Vector3f>* obstacle_points,
                              const PointKdTree* obstacle_tree)
     : params_(std::move(params)),

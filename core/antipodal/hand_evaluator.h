@@ -64,10 +64,10 @@ struct HandCounters {
 
 class HandEvaluator {
  public:
-  // The referenced containers must outlive the evaluator. `object_normals` is
+  // The referenced objects must outlive the evaluator. `object_normals` is
   // indexed like `object_points`; `obstacle_tree` may be null (no obstacles).
   HandEvaluator(HandSearchParams params, const std::vector<Eigen::Vector3f>& object_points,
-                const std::vector<Eigen::Vector3f>& object_normals, const PointKdTree& object_tree,
+                LazySurfaceNormals& object_normals, const PointKdTree& object_tree,
                 const std::vector<Eigen::Vector3f>* obstacle_points,
                 const PointKdTree* obstacle_tree);
 
@@ -102,7 +102,7 @@ class HandEvaluator {
 
   HandSearchParams params_;
   const std::vector<Eigen::Vector3f>& object_points_;
-  const std::vector<Eigen::Vector3f>& object_normals_;
+  LazySurfaceNormals& object_normals_;
   const PointKdTree& object_tree_;
   const std::vector<Eigen::Vector3f>* obstacle_points_;
   const PointKdTree* obstacle_tree_;

@@ -30,6 +30,33 @@ std::vector<Eigen::Vector3f> EstimateSurfaceNormals(const PointKdTree& tree,
                                                     float radius,
                                                     const NormalOrientation& orientation);
 
+// The same normals computed on first use and kept: the sampler needs them only
+// near its samples and at the jaws' contacts, often a small part of the
+// object. Not thread-safe (it fills its cache); the referenced tree and points
+// must outlive it.
+class LazySurfaceNormals {
+ public:
+  LazySurfaceNormals(const PointKdTree& tree, const std::vector<Eigen::Vector3f>& points,
+                     float radius, const NormalOrientation& orientation);
+  // The normal of points[i] (zero where it has none), as EstimateSurfaceNormals.
+  const Eigen::Vector3f& operator[](std::uint32_t i) {
+    if (!known_[i]) Compute(i);
+    return normals_[i];
+  }
+  std::size_t computed() const { return computed_; }
+
+ private:
+  void Compute(std::uint32_t i);
+
+  const PointKdTree& tree_;
+  const std::vector<Eigen::Vector3f>& points_;
+  float radius_;
+  NormalOrientation orientation_;
+  std::vector<Eigen::Vector3f> normals_;
+  std::vector<bool> known_;
+  std::size_t computed_ = 0;
+};
+
 // Local surface frame at a point (as in GPD): `normal` is the dominant axis of
 // the neighbours' normals (sum of n nᵀ), signed like the point's own normal;
 // `curvature_axis` the least varying axis (a cylinder's axis), `binormal` =
@@ -44,6 +71,11 @@ struct LocalSurfaceFrame {
 // tree was built from.
 std::optional<LocalSurfaceFrame> EstimateLocalFrame(const PointKdTree& tree,
                                                     const std::vector<Eigen::Vector3f>& normals,
+                                                    const Eigen::Vector3f& point,
+                                                    const Eigen::Vector3f& own_normal,
+                                                    float radius);
+std::optional<LocalSurfaceFrame> EstimateLocalFrame(const PointKdTree& tree,
+                                                    LazySurfaceNormals& normals,
                                                     const Eigen::Vector3f& point,
                                                     const Eigen::Vector3f& own_normal,
                                                     float radius);
