@@ -12,7 +12,10 @@
 namespace graspd {
 
 // One entry per input, in input order; an object's error does not stop the
-// others. `threads` <= 1 runs serially on the caller's thread.
+// others (its Error's field is "objects[<index>]", or the config's key). The
+// method is table.MethodFor(detection.label). `threads` <= 1 runs serially on
+// the caller's thread; otherwise a tbb::task_arena of `threads` workers, one
+// object per task. Results do not depend on `threads` (seeded RANSAC).
 std::vector<Result<ObjectSegment>> SegmentObjects(const std::vector<LabelledCloud>& objects,
                                                   const ClassMethodTable& table,
                                                   const SegmentationContext& context,
