@@ -1,12 +1,34 @@
 #pragma once
 // Registers an object's segmented views over time into one model (pipeline
 // B): each view arrives in the world frame W (the caller applied its camera
-// pose X_WC) and is refined onto the model by ICP. It is accepted only when
-// the ICP correction is below the rotation and translation thresholds and its
-// fitness below the fitness threshold; a view that differs too much (too
-// little overlap with the model, or repeated rejections) restarts the model
-// from it. The model is voxel-bounded (one point per voxel). Not thread-safe:
-// one builder per session, used by one thread at a time.
+// pose X_WC) and is refined onto the model by ICP (view -> model, starting from
+// the identity). The model is voxel-bounded: one point per voxel, the running
+// mean of every merged view point in it.
+//
+// Each view gets one of three verdicts:
+//  - accepted (merged, corrected by ICP): after ICP at max_correspondence_m
+//    the view matches the model (overlap >= min_overlap and fitness <=
+//    max_fitness_m) and the correction is within max_rotation_deg and
+//    max_translation_m.
+//  - rejected (model unchanged): either the view matches the model but only
+//    after a correction beyond those thresholds — a corrupted pose: the
+//    content is the model's, displaced — or it matches only partly
+//    (restart_overlap <= overlap < min_overlap, or fitness too high).
+//  - restarted (the model becomes this view, uncorrected): the view matches
+//    nowhere near the model — overlap < restart_overlap even after the search
+//    — i.e. different content where the model was, or the same content moved
+//    farther than the search reaches (a scene change); or it is the
+//    restart_after_rejections-th consecutive rejection.
+// "Matches somewhere near" is decided by a coarse-to-fine ICP search, run when
+// the fine ICP alone does not match: correspondence distances search_distance_m,
+// search_distance_m / 2, ... down to max_correspondence_m. So a pose error
+// up to about search_distance_m (at the view's points) is recognised as a
+// corrupted pose and rejected, a displacement well beyond it is a scene
+// change. Overlap is the fraction of view points with a model point within
+// max_correspondence_m after alignment; fitness the RMS distance of those
+// points. A view must overlap the model by min_overlap to be merged: views of a
+// moving camera have to share that much of what they see.
+// Not thread-safe: one builder per session, used by one thread at a time.
 
 #include <cstdint>
 #include <memory>
@@ -19,16 +41,19 @@
 namespace graspd {
 
 struct ObjectModelConfig {
-  double voxel_size_m = 0.005;             // model and incoming views
-  double max_correspondence_m = 0.02;      // ICP pairing distance
+  double voxel_size_m = 0.005;         // model and incoming views
+  double max_correspondence_m = 0.02;  // ICP pairing distance
   int icp_iterations = 40;
-  bool use_gicp = false;                   // generalized ICP instead of point-to-point
-  double max_rotation_deg = 10.0;          // accept: ICP correction below these
+  bool use_gicp = false;           // generalized ICP instead of point-to-point
+  double max_rotation_deg = 10.0;  // accept: ICP correction below these
   double max_translation_m = 0.05;
   double max_fitness_m = 0.01;             // accept: RMS inlier distance below this
   double min_overlap = 0.3;                // fraction of view points with a model neighbour
+  double restart_overlap = 0.1;            // below this after the search: scene change
+  double min_agreement = 0.75;             // below this after the search: scene change
+  double search_distance_m = 0.2;          // coarse ICP reach; 0 = no search
   int restart_after_rejections = 3;        // consecutive rejections restart the model
-  std::size_t max_model_points = 200'000;  // voxel grid coarsened beyond this
+  std::size_t max_model_points = 200'000;  // voxel edge doubled until within this
 };
 
 enum class ViewStatus { kInitialized, kAccepted, kRejected, kRestarted };
@@ -36,16 +61,19 @@ const char* ViewStatusName(ViewStatus status);  // "initialized", "accepted", ..
 
 struct ModelUpdate {
   ViewStatus status = ViewStatus::kInitialized;
-  std::string reason;          // why rejected or restarted
+  std::string reason;          // why rejected or restarted; names the threshold
   double fitness_m = 0.0;      // RMS distance of the view's inliers after ICP
   double overlap = 0.0;        // fraction of view points paired with the model
-  double rotation_deg = 0.0;   // ICP correction applied to the view
-  double translation_m = 0.0;
+  double agreement = 0.0;      // of the view points near the model, the fraction on it
+  double rotation_deg = 0.0;   // angle of the ICP correction
+  double translation_m = 0.0;  // how far the correction moves the view's centroid
+  // The correction ICP found (p_W corrected = X p_W), also when not applied;
+  // identity for the first view.
   Pose X_WV_correction = Pose::Identity();
   std::size_t view_points = 0;   // after downsampling
   std::size_t model_points = 0;  // after this update
   std::size_t views_in_model = 0;
-  OrientedBox collision_box_W;   // PCA 3-D box of the model
+  OrientedBox collision_box_W;  // PCA 3-D box of the model
   Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
 };
 
@@ -56,11 +84,12 @@ class ObjectModelBuilder {
   ObjectModelBuilder(ObjectModelBuilder&&) noexcept;
   ObjectModelBuilder& operator=(ObjectModelBuilder&&) noexcept;
 
-  // INVALID_ARGUMENT naming `field` for an inconsistent cloud or one with
-  // fewer than 10 finite points (the model is unchanged).
+  // Views are downsampled on the model's voxel grid first. INVALID_ARGUMENT
+  // naming `field` for an inconsistent cloud or one with fewer than 10 finite
+  // points, or "config.<member>" for an invalid config (the model is unchanged).
   Result<ModelUpdate> AddView(const PointCloud& view_W, const std::string& field = "view");
 
-  const PointCloud& model() const;  // frame W
+  const PointCloud& model() const;  // frame W ("W"), unorganized, no colours
   void Reset();
 
  private:
