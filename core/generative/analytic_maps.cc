@@ -104,9 +104,12 @@ SupportSurface FitSupport(const cv::Mat& depth_m, double tolerance_m) {
 
 // Object mask without specks; components smaller than min_area removed.
 cv::Mat ObjectMask(const cv::Mat& height_m, const AnalyticMapOptions& o) {
-  cv::Mat mask = height_m > o.min_height_m;
+  // Smoothed first: sensor noise is mostly per pixel, thin objects are not.
+  cv::Mat smooth;
+  cv::GaussianBlur(height_m, smooth, cv::Size(0, 0), o.height_sigma_px);
+  cv::Mat mask = smooth > o.min_height_m;
   cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+                   cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   for (int v = 0; v < mask.rows; ++v) {
@@ -154,7 +157,7 @@ void ScanRows(const cv::Mat& canvas, const AnalyticMapOptions& o, cv::Mat* quali
       if (l < 0) continue;
       const int r = right.at<int>(y, x);
       const double run = r - l + 1;
-      const double opening = run * (1 + o.margin_ratio) + 2;
+      const double opening = std::max(run * (1 + o.margin_ratio) + 2, run + 2 * o.min_clearance_px);
       if (opening > o.max_width_px) continue;
       const double centred = 1.0 - std::abs((x - l) - (r - x)) / run;
       const int j = std::max(1, static_cast<int>(std::lround(0.5 * o.jaw_ratio * opening)));

@@ -18,12 +18,15 @@ namespace graspd::generative_internal {
 
 struct AnalyticMapOptions {
   int angles = 16;              // closing directions over [0, π)
-  double min_height_m = 0.008;  // above the supporting plane
+  double min_height_m = 0.005;  // above the supporting plane, after smoothing
+  double height_sigma_px = 1.5;
   double plane_tolerance_m = 0.006;
   int min_object_area_px = 120;  // smaller blobs are noise
   double max_width_px = 1e9;     // the gripper's opening at the scene's depth
-  double margin_ratio = 0.2;     // opening = run × (1 + margin_ratio) + 2 px
-  double jaw_ratio = 0.5;        // jaw length = opening × this
+  // opening = max(run × (1 + margin_ratio) + 2, run + 2 × min_clearance_px)
+  double margin_ratio = 0.2;
+  double min_clearance_px = 8;
+  double jaw_ratio = 0.5;  // jaw length = opening × this
 };
 
 struct AnalyticMaps {

@@ -45,7 +45,7 @@ struct DepthPlanRequest {
 
 struct DepthPlanResult {
   std::vector<Grasp> grasps_C;       // ranked, best first; image_grasp always set; frame C
-  std::vector<StageTiming> timings;  // preprocess, forward (or maps), peaks, lift
+  std::vector<StageTiming> timings;  // preprocess, forward (or maps), peaks (search + lift)
   std::string reason;                // why there are none, when there are none
 };
 

@@ -43,8 +43,8 @@ TEST(CornellScoreTest, AnalyticPlannerDoesNotRegress) {
   ASSERT_TRUE(report.ok()) << report.error().ToString();
   Print(*report);
   EXPECT_EQ(report->samples, 50u);
-  // Measured 31/50 (62 %) with the crop protocol; a small margin for platform noise.
-  EXPECT_GE(report->correct, 29u);
+  // Measured 35/50 (70 %) with the crop protocol; a small margin for platform noise.
+  EXPECT_GE(report->correct, 33u);
 }
 
 }  // namespace
