@@ -172,6 +172,7 @@ Result<ModelUpdate> ObjectModelBuilder::AddView(const PointCloud& view_W,
   const auto restart = [&](std::string reason) {
     s.voxels.Reset(c.voxel_size_m);
     const std::vector<Eigen::Vector3f> fresh = DownsampledView(view_W, c.voxel_size_m);
+    update.view_points = fresh.size();
     s.voxels.Add(fresh);
     s.voxels.CoarsenTo(c.max_model_points);
     s.views_in_model = 1;

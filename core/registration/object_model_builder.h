@@ -5,29 +5,41 @@
 // the identity). The model is voxel-bounded: one point per voxel, the running
 // mean of every merged view point in it.
 //
+// Measures of an alignment (all at max_correspondence_m, after ICP): overlap,
+// the fraction of view points with a model point within that distance;
+// fitness, the RMS distance of those points; agreement, of the view points
+// with a model point within 3x that distance, the fraction within it. Surfaces
+// that coincide agree whatever the overlap (0.80-0.92 for the slambook2
+// room views at 1 cm voxels, 3 cm pairing); different content that merely
+// passes near the model (another room's walls and floor slid onto these)
+// agrees far less (0.66 for the TUM office there). The view
+// "matches" when overlap >= min_overlap, fitness <= max_fitness_m and
+// agreement >= min_agreement.
+//
 // Each view gets one of three verdicts:
-//  - accepted (merged, corrected by ICP): after ICP at max_correspondence_m
-//    the view matches the model (overlap >= min_overlap and fitness <=
-//    max_fitness_m) and the correction is within max_rotation_deg and
-//    max_translation_m.
-//  - rejected (model unchanged): either the view matches the model but only
-//    after a correction beyond those thresholds — a corrupted pose: the
-//    content is the model's, displaced — or it matches only partly
-//    (restart_overlap <= overlap < min_overlap, or fitness too high).
-//  - restarted (the model becomes this view, uncorrected): the view matches
-//    nowhere near the model — overlap < restart_overlap even after the search
-//    — i.e. different content where the model was, or the same content moved
-//    farther than the search reaches (a scene change); or it is the
+//  - accepted (merged, corrected by ICP): it matches after ICP from the
+//    identity, and the correction is within max_rotation_deg and
+//    max_translation_m (translation = how far it moves the view's centroid).
+//  - rejected (model unchanged; the reason names the threshold): a corrupted
+//    pose — the view matches, but only after a correction beyond those
+//    thresholds (the content is the model's, displaced) — or a partial match
+//    (overlap in [restart_overlap, min_overlap) or fitness too high, with
+//    enough agreement).
+//  - restarted (the model becomes this view, uncorrected): a scene change —
+//    no alignment within the search's reach matches, and either the overlap is
+//    below restart_overlap (nothing of the view is where the model is: moved
+//    beyond the reach, or other content) or the agreement is below
+//    min_agreement (different content where the model is); or the
 //    restart_after_rejections-th consecutive rejection.
-// "Matches somewhere near" is decided by a coarse-to-fine ICP search, run when
-// the fine ICP alone does not match: correspondence distances search_distance_m,
-// search_distance_m / 2, ... down to max_correspondence_m. So a pose error
-// up to about search_distance_m (at the view's points) is recognised as a
-// corrupted pose and rejected, a displacement well beyond it is a scene
-// change. Overlap is the fraction of view points with a model point within
-// max_correspondence_m after alignment; fitness the RMS distance of those
-// points. A view must overlap the model by min_overlap to be merged: views of a
-// moving camera have to share that much of what they see.
+// The search, run only when ICP from the identity does not match: ICP at
+// correspondence distances search_distance_m, search_distance_m / 2, ... down
+// to max_correspondence_m, from the identity. Its result counts only if it
+// moved the view's centroid by at most search_distance_m (farther, it slid
+// into an unrelated fit). So a pose error up to about search_distance_m is
+// recognised and rejected, a displacement well beyond it restarts. ICP and the
+// measures use an even subsample of at most 2000 view points (the whole view is
+// merged). A view must share min_overlap of its points with the model to be
+// merged: views of a moving camera have to overlap that much.
 // Not thread-safe: one builder per session, used by one thread at a time.
 
 #include <cstdint>
@@ -50,7 +62,7 @@ struct ObjectModelConfig {
   double max_fitness_m = 0.01;             // accept: RMS inlier distance below this
   double min_overlap = 0.3;                // fraction of view points with a model neighbour
   double restart_overlap = 0.1;            // below this after the search: scene change
-  double min_agreement = 0.75;             // below this after the search: scene change
+  double min_agreement = 0.75;             // match needs it; below it: scene change
   double search_distance_m = 0.2;          // coarse ICP reach; 0 = no search
   int restart_after_rejections = 3;        // consecutive rejections restart the model
   std::size_t max_model_points = 200'000;  // voxel edge doubled until within this

@@ -79,19 +79,19 @@ PointCloud SlambookView(int index, const Pose& X_WC) {
       SlambookIntrinsics(), 0.001, X_WC);
 }
 
-// Room scale: 2 cm voxels keep a view to about ten thousand points.
+// Room scale: 1 cm voxels keep a view to about 20k points (ICP uses 2000 of them).
 ObjectModelConfig RoomConfig() {
   ObjectModelConfig c;
-  c.voxel_size_m = 0.02;
-  c.max_correspondence_m = 0.04;
-  c.max_fitness_m = 0.02;
+  c.voxel_size_m = 0.01;
+  c.max_correspondence_m = 0.03;
+  c.max_fitness_m = 0.015;
   c.max_rotation_deg = 10.0;
   c.max_translation_m = 0.1;
   c.min_overlap = 0.2;
   c.restart_overlap = 0.05;
   c.min_agreement = 0.75;
   c.search_distance_m = 0.6;
-  c.icp_iterations = 30;
+  c.icp_iterations = 20;
   return c;
 }
 
@@ -117,12 +117,13 @@ Eigen::Vector3f CentroidOf(const PointCloud& cloud) {
   return c / static_cast<float>(cloud.size());
 }
 
-// `cloud` turned by `deg` about the world y axis through its centroid, then shifted.
+// `cloud` turned by `deg` about a horizontal axis through its centroid, then
+// shifted. (About the vertical y, the floor would stay on the floor.)
 PointCloud Corrupted(PointCloud cloud, double deg, const Eigen::Vector3f& shift_m) {
   const Eigen::Vector3f c = CentroidOf(cloud);
-  const Eigen::Matrix3f R =
-      Eigen::AngleAxisf(static_cast<float>(deg * kPi / 180.0), Eigen::Vector3f::UnitY())
-          .toRotationMatrix();
+  const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(deg * kPi / 180.0),
+                                              Eigen::Vector3f(1, 0, 1).normalized())
+                                .toRotationMatrix();
   for (Eigen::Vector3f& p : cloud.points) p = R * (p - c) + c + shift_m;
   return cloud;
 }
@@ -158,7 +159,7 @@ TEST(ObjectModelBuilderSlambookTest, GrowsRejectsCorruptedPosesRestartsOnSceneCh
   ASSERT_TRUE(turned.ok());
   EXPECT_EQ(turned->status, ViewStatus::kRejected);
   EXPECT_NE(turned->reason.find("corrupted pose"), std::string::npos) << turned->reason;
-  EXPECT_GT(turned->rotation_deg, 10.0);
+  EXPECT_NEAR(turned->rotation_deg, 30.0, 2.0);
   EXPECT_EQ(turned->model_points, model_points);
   EXPECT_EQ(builder.model().size(), model_points);
 
