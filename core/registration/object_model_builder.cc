@@ -204,7 +204,7 @@ Result<ModelUpdate> ObjectModelBuilder::AddView(const PointCloud& view_W,
       // A search that carried the view farther than it was meant to reach
       // slid into an unrelated alignment (walls and floors fit many ways).
       const bool within_reach = (X_search * centroid - centroid).norm() <= c.search_distance_m;
-      if (within_reach && search_score.overlap > score.overlap) {
+      if (within_reach && (matches(search_score) || search_score.overlap > score.overlap)) {
         X = X_search;
         score = search_score;
       }
@@ -245,7 +245,7 @@ Result<ModelUpdate> ObjectModelBuilder::AddView(const PointCloud& view_W,
     }
 
     if (update.status == ViewStatus::kRestarted) {
-      // restarted above
+      // a scene change: nothing to merge
     } else if (!rejection.empty()) {
       ++s.consecutive_rejections;
       if (s.consecutive_rejections >= c.restart_after_rejections) {

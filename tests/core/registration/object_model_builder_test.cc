@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -98,15 +99,17 @@ ObjectModelConfig RoomConfig() {
 Result<ModelUpdate> AddTimed(ObjectModelBuilder& builder, const PointCloud& view,
                              const std::string& what) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   Result<ModelUpdate> u = builder.AddView(view);
+  const double cpu_ms = 1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (u.ok()) {
     std::cout << what << ": " << ViewStatusName(u->status) << ", overlap " << u->overlap
               << ", agreement " << u->agreement << ", fitness " << u->fitness_m << " m, correction "
               << u->rotation_deg << " deg / " << u->translation_m << " m, view " << u->view_points
-              << " pts, model " << u->model_points << " pts, " << ms << " ms. " << u->reason
-              << "\n";
+              << " pts, model " << u->model_points << " pts, " << ms << " ms (" << cpu_ms
+              << " ms CPU). " << u->reason << "\n";
   }
   return u;
 }
