@@ -1,5 +1,8 @@
 # Tests of core/registration. OpenCV only to read the RGB-D frames' files.
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 graspd_test(object_model_builder_test SOURCES object_model_builder_test.cc
+  DEPS graspd_core_registration)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+graspd_test(object_model_builder_rgbd_test SOURCES object_model_builder_rgbd_test.cc
   DEPS graspd_core_registration graspd_core_io opencv_core opencv_imgcodecs)
-target_include_directories(object_model_builder_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_include_directories(object_model_builder_rgbd_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
