@@ -46,6 +46,11 @@ class AnalyticDepthPlanner final : public DepthGraspPlanner {
     // The gripper's widest opening in pixels at the scene's median depth.
     const double z = cv::mean(depth)[0];
     options.max_width_px = request.gripper.max_opening_m * request.intrinsics.fx_px / z;
+    const ImageBox& c = region.crop;
+    options.image_edges =
+        (c.x == 0 ? kLeftEdge : 0) | (c.y == 0 ? kTopEdge : 0) |
+        (c.x + c.width == static_cast<int>(request.depth->width_px) ? kRightEdge : 0) |
+        (c.y + c.height == static_cast<int>(request.depth->height_px) ? kBottomEdge : 0);
     const AnalyticMaps maps = ComputeAnalyticMaps(depth, options);
     cv::Mat quality;
     cv::GaussianBlur(maps.quality, quality, cv::Size(0, 0), 2.0, 2.0, cv::BORDER_REPLICATE);

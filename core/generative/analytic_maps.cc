@@ -102,20 +102,30 @@ SupportSurface FitSupport(const cv::Mat& depth_m, double tolerance_m) {
   return best;
 }
 
+// Whether component l's box reaches a side of the crop that is an image edge.
+bool TouchesImageEdge(const cv::Mat& stats, int l, cv::Size size, int edges) {
+  const int x = stats.at<int>(l, cv::CC_STAT_LEFT), y = stats.at<int>(l, cv::CC_STAT_TOP);
+  const int w = stats.at<int>(l, cv::CC_STAT_WIDTH), h = stats.at<int>(l, cv::CC_STAT_HEIGHT);
+  return ((edges & kLeftEdge) && x == 0) || ((edges & kTopEdge) && y == 0) ||
+         ((edges & kRightEdge) && x + w == size.width) ||
+         ((edges & kBottomEdge) && y + h == size.height);
+}
+
 // Object mask without specks; components smaller than min_area removed.
 cv::Mat ObjectMask(const cv::Mat& height_m, const AnalyticMapOptions& o) {
   // Smoothed first: sensor noise is mostly per pixel, thin objects are not.
   cv::Mat smooth;
   cv::GaussianBlur(height_m, smooth, cv::Size(0, 0), o.height_sigma_px);
   cv::Mat mask = smooth > o.min_height_m;
-  cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                   cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   for (int v = 0; v < mask.rows; ++v) {
     for (int u = 0; u < mask.cols; ++u) {
       const int l = labels.at<int>(v, u);
-      if (l > 0 && l < n && stats.at<int>(l, cv::CC_STAT_AREA) < o.min_object_area_px) {
+      if (l > 0 && l < n &&
+          (stats.at<int>(l, cv::CC_STAT_AREA) < o.min_object_area_px ||
+           TouchesImageEdge(stats, l, mask.size(), o.image_edges))) {
         mask.at<std::uint8_t>(v, u) = 0;
       }
     }

@@ -16,7 +16,13 @@
 
 namespace graspd::generative_internal {
 
+inline constexpr int kLeftEdge = 1, kTopEdge = 2, kRightEdge = 4, kBottomEdge = 8;
+
 struct AnalyticMapOptions {
+  // Sides of the crop that are edges of the image: objects reaching them run
+  // out of view (the table's far edge, the floor), so their extent is unknown
+  // and they are dropped.
+  int image_edges = 0;
   int angles = 16;              // closing directions over [0, π)
   double min_height_m = 0.005;  // above the supporting plane, after smoothing
   double height_sigma_px = 1.5;

@@ -1,4 +1,5 @@
 // The network runner: LoadGenerativePlanner (OpenCV DNN, ONNX).
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
