@@ -51,8 +51,15 @@ PlanRegion ChoosePlanRegion(const DepthPlanRequest& request, const RegionPolicy&
   PlanRegion region;
   const Eigen::Vector2d centre = request.crop_center_px.value_or(Eigen::Vector2d(0.5 * w, 0.5 * h));
   if (request.target_box && !request.crop_to_target) {
-    region.crop = image;
     region.mask = Intersect(*request.target_box, image);
+    region.crop = image;
+    if (!network) {
+      // No input edges to avoid: the maps need only the box and the support
+      // around it (half the box's size on each side).
+      const ImageBox& m = region.mask;
+      region.crop = Intersect(
+          ImageBox{m.x - m.width / 2, m.y - m.height / 2, 2 * m.width, 2 * m.height}, image);
+    }
   } else if (request.target_box) {
     const ImageBox t = Intersect(*request.target_box, image);
     const Eigen::Vector2d c(t.x + 0.5 * t.width, t.y + 0.5 * t.height);

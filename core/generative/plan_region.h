@@ -33,7 +33,9 @@ struct RegionPolicy {
 };
 
 // The request's region (see DepthPlanRequest): a target box without
-// crop_to_target → the whole image, masked to the box; with crop_to_target →
+// crop_to_target → the whole image, masked to the box (the analytic planner,
+// which has no input edges to avoid, looks at the box grown by half its size
+// on each side); with crop_to_target →
 // the square around the box; no target → the square crop_size_px crop (0 =
 // the network's input size; the analytic planner: the whole image unless a
 // crop centre is given, then 224) centred at crop_center_px or the image

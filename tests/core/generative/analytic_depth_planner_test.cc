@@ -51,6 +51,25 @@ TEST(AnalyticDepthPlannerTest, GraspsABlockAcrossItsNarrowSide) {
   EXPECT_EQ(grasp.planner, "analytic_depth");
 }
 
+TEST(AnalyticDepthPlannerTest, TargetBoxPicksItsObject) {
+  BlockScene scene;
+  // A second, smaller block far from the first: the box aims at it.
+  for (int v = 90; v < 110; ++v) {
+    for (int u = 80; u < 140; ++u) scene.depth.depth_m[v * 640 + u] = 0.77f;
+  }
+  DepthPlanRequest r = scene.Request();
+  r.target_box = ImageBox{60, 70, 100, 60};
+  r.max_grasps = 4;
+  auto res = MakeAnalyticDepthPlanner()->Plan(r);
+  ASSERT_TRUE(res.ok()) << res.error().ToString();
+  ASSERT_FALSE(res->grasps_C.empty()) << res->reason;
+  for (const Grasp& g : res->grasps_C) {
+    EXPECT_TRUE(r.target_box->Contains(static_cast<int>(g.image_grasp->center_u_px),
+                                       static_cast<int>(g.image_grasp->center_v_px)));
+  }
+  EXPECT_NEAR(res->grasps_C.front().image_grasp->center_v_px, 100, 4);
+}
+
 TEST(AnalyticDepthPlannerTest, NarrowGripperDropsTheGrasp) {
   BlockScene scene;
   DepthPlanRequest r = scene.Request();
