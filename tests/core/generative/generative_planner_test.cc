@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "core/generative/cornell_sample.h"
 #include "core/generative/depth_grasp_planner.h"
@@ -220,6 +221,24 @@ TEST_F(LoadedPlannerTest, BadColourAndBoxAreInvalidArgument) {
   r = Request();
   r.crop_size_px = -1;
   ExpectInvalid(r, "crop_size_px");
+}
+
+TEST_F(LoadedPlannerTest, ConcurrentPlansAgree) {
+  const DepthPlanRequest r = Request();
+  std::vector<ImageGrasp> best(3);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    threads.emplace_back([&, i] {
+      auto res = planner_->Plan(r);
+      if (res.ok() && !res->grasps_C.empty()) best[i] = *res->grasps_C.front().image_grasp;
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  for (const ImageGrasp& g : best) {
+    EXPECT_GT(g.width_px, 0);
+    EXPECT_DOUBLE_EQ(g.center_u_px, best[0].center_u_px);
+    EXPECT_DOUBLE_EQ(g.angle_rad, best[0].angle_rad);
+  }
 }
 
 TEST_F(LoadedPlannerTest, StopTokenIsHonoured) {
