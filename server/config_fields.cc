@@ -143,6 +143,17 @@ const std::vector<ConfigField>& ConfigFields() {
                           "BuildObjectModel: largest RMS inlier distance accepted, m"),
       GRASPD_CONFIG_FIELD("object_model.min_overlap", object_model.min_overlap,
                           "BuildObjectModel: smallest fraction of a view paired with the model"),
+      GRASPD_CONFIG_FIELD("object_model.max_correspondence_m", object_model.max_correspondence_m,
+                          "BuildObjectModel: ICP pairing distance, m"),
+      GRASPD_CONFIG_FIELD("object_model.restart_overlap", object_model.restart_overlap,
+                          "BuildObjectModel: below this overlap after the search the scene changed "
+                          "and the model restarts"),
+      GRASPD_CONFIG_FIELD("object_model.min_agreement", object_model.min_agreement,
+                          "BuildObjectModel: share of near view points that must lie on the model; "
+                          "less is a scene change"),
+      GRASPD_CONFIG_FIELD("object_model.search_distance_m", object_model.search_distance_m,
+                          "BuildObjectModel: reach of the coarse ICP search that tells a corrupted "
+                          "pose (rejected) from a scene change (restart), m; 0 = no search"),
       GRASPD_CONFIG_FIELD("generative.model_dir", generative.model_dir,
                           "depth grasp network folder (model.onnx); empty = the analytic planner"),
       GRASPD_CONFIG_FIELD("generative.card_path", generative.card_path,

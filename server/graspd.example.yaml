@@ -78,6 +78,10 @@ object_model:                   # BuildObjectModel defaults
   max_translation_m: 0.05
   max_fitness_m: 0.01
   min_overlap: 0.3
+  max_correspondence_m: 0.02
+  restart_overlap: 0.1
+  min_agreement: 0.75
+  search_distance_m: 0.2
 generative:                     # pipeline C depth planner; no model_dir = the analytic planner
   model_dir: ""                 # e.g. ../shared/data/models/grconvnet3_cornell_rgbd_ch16
   card_path: ""                 # e.g. models/grconvnet3_cornell_rgbd_ch16/model_card.yaml

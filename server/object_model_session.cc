@@ -4,7 +4,6 @@
 
 #include "core/common/stage_timing.h"
 #include "core/detection/labelled_cloud.h"
-#include "core/segmentation/oriented_box_fitter.h"
 #include "server/plan_request_conversion.h"
 #include "server/plan_response_conversion.h"
 #include "server/pose_conversion.h"
@@ -79,7 +78,8 @@ Result<ObjectModelSession> ObjectModelSession::Create(
         {o.max_rotation_deg(), &model.max_rotation_deg, "max_rotation_deg"},
         {o.max_translation_m(), &model.max_translation_m, "max_translation_m"},
         {o.max_fitness_m(), &model.max_fitness_m, "max_fitness_m"},
-        {o.min_overlap(), &model.min_overlap, "min_overlap"}}) {
+        {o.min_overlap(), &model.min_overlap, "min_overlap"},
+        {o.max_correspondence_m(), &model.max_correspondence_m, "max_correspondence_m"}}) {
     if (auto e = Override(value, *target, std::string("setup.options.") + name)) return *e;
   }
   if (auto e = ValidateObjectModelConfig(model)) {
@@ -150,16 +150,14 @@ Result<v1::BuildObjectModelResponse> ObjectModelSession::AddView(const v1::Objec
     response.set_overlap(update->overlap);
     response.set_correction_rotation_deg(update->rotation_deg);
     response.set_correction_translation_m(update->translation_m);
+    box_W_ = update->collision_box_W;
     views_in_model_ = static_cast<std::uint32_t>(update->views_in_model);
   }
   response.set_views_in_model(views_in_model_);
+  if (box_W_) ToProtoBox(*box_W_, world_frame_id_, *response.mutable_collision_box());
   const PointCloud& model = builder_->model();
   response.set_model_points(static_cast<std::uint32_t>(model.size()));
   if (!model.empty()) {
-    std::vector<std::uint32_t> all(model.size());
-    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    ToProtoBox(FitPcaBox(model.points, all).box, world_frame_id_,
-               *response.mutable_collision_box());
     AntipodalRequest request;
     request.object = &model;
     request.scene = &model;

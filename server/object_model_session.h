@@ -53,6 +53,7 @@ class ObjectModelSession {
   std::optional<ObjectModelBuilder> builder_;
   std::uint32_t view_index_ = 0;
   std::uint32_t views_in_model_ = 0;
+  std::optional<OrientedBox> box_W_;  // the model's box after the last update
 };
 
 }  // namespace graspd::server

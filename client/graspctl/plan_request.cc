@@ -1,6 +1,8 @@
 #include "client/graspctl/plan_request.h"
 
+#include "client/graspctl/rgbd_files.h"
 #include "core/io/cloud_file.h"
+#include "core/io/rgbd_image.h"
 #include "core/scene/synthetic_tabletop_scene.h"
 #include "proto/convert/packed_cloud_conversion.h"
 
@@ -15,10 +17,49 @@ void SetVector(v1::Vector3* out, double x, double y, double z) {
   out->set_z(z);
 }
 
+ImageView ToView(const v1::Image& image) {
+  ImageView view;
+  view.width_px = image.width_px();
+  view.height_px = image.height_px();
+  view.data = image.data();
+  view.depth_scale_m = image.depth_scale_m() > 0 ? image.depth_scale_m() : 0.001;
+  switch (image.encoding()) {
+    case v1::IMAGE_ENCODING_RGB8:
+      view.encoding = ImageEncoding::kRgb8;
+      break;
+    case v1::IMAGE_ENCODING_DEPTH_F32:
+      view.encoding = ImageEncoding::kDepthF32;
+      break;
+    case v1::IMAGE_ENCODING_PNG:
+      view.encoding = ImageEncoding::kPng;
+      break;
+    case v1::IMAGE_ENCODING_JPEG:
+      view.encoding = ImageEncoding::kJpeg;
+      break;
+    default:
+      view.encoding = ImageEncoding::kDepthU16;
+  }
+  return view;
+}
+
+// The organized cloud of the frame, for --png / --ply.
+Result<PointCloud> RgbdFrameToCloud(const v1::RgbdFrame& frame) {
+  const v1::CameraIntrinsics& k = frame.intrinsics();
+  const PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
+                                     k.fy_px(),    k.cx_px(),     k.cy_px()};
+  const ImageView depth = ToView(frame.depth());
+  const ImageView color = ToView(frame.color());
+  return RgbdToCloud(depth, frame.has_color() ? &color : nullptr, intrinsics, "rgbd");
+}
+
 }  // namespace
 
 void ApplyPlanOptions(const PlanArgs& args, v1::PlanGraspsRequest& request) {
-  request.set_planner(args.planner == "auto" ? v1::PLANNER_AUTO : v1::PLANNER_BOX);
+  request.set_planner(args.planner == "auto"         ? v1::PLANNER_AUTO
+                      : args.planner == "antipodal"  ? v1::PLANNER_ANTIPODAL
+                      : args.planner == "generative" ? v1::PLANNER_GENERATIVE
+                                                     : v1::PLANNER_BOX);
+  if (!args.target.empty()) request.mutable_target()->set_class_name(args.target);
   if (args.roi) {
     const auto& r = *args.roi;
     SetVector(request.mutable_workspace()->mutable_min_m(), r[0], r[1], r[2]);
@@ -52,6 +93,16 @@ Result<LoadedPlan> LoadPlan(const PlanArgs& args, bool decode_locally) {
     ToProto(PackCloud(*out.cloud), *out.request.mutable_cloud());
   } else if (!s.scene_name.empty()) {
     out.request.set_scene_name(s.scene_name);
+  } else if (!s.depth_path.empty()) {
+    Result<v1::RgbdFrame> frame =
+        LoadRgbdFrame(s.depth_path, s.color_path, s.intrinsics_path, s.depth_scale_m);
+    if (!frame.ok()) return frame.error();
+    if (decode_locally) {
+      Result<PointCloud> cloud = RgbdFrameToCloud(*frame);
+      if (!cloud.ok()) return cloud.error();
+      out.cloud = std::move(cloud).value();
+    }
+    *out.request.mutable_rgbd() = std::move(frame).value();
   } else {
     Result<CloudFileFormat> format = CloudFormatFromPath(s.cloud_path);
     if (!format.ok()) return format.error();

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "core/detection/labelled_cloud.h"
+#include "core/mesh/point_kd_tree.h"
 #include "core/object_segmentation/parallel_segmentation.h"
 #include "core/planning/organized_projection.h"
 #include "core/segmentation/oriented_box_fitter.h"
@@ -53,6 +55,54 @@ Scene PrepareScene(const RgbdImages& images, const DetectionPlannerConfig& confi
   scene.plane = EstimateSupportPlane(sampled, plane_config, Eigen::Vector3d::Zero());
   scene.obstacles = PointCloud::Unorganized(std::move(sampled.points), "");
   return scene;
+}
+
+// The points of a detection box that can be the detected object: not the
+// support plane or beyond it, and within the depth band around the box centre.
+void KeepForeground(LabelledCloud& object, const std::optional<Plane>& plane,
+                    const DetectionPlannerConfig& config, std::uint32_t image_width) {
+  const ImageBox& b = object.detection.box;
+  std::vector<float> central;
+  for (std::size_t i = 0; i < object.cloud.size(); ++i) {
+    const int u = static_cast<int>(object.pixel_indices[i] % image_width);
+    const int v = static_cast<int>(object.pixel_indices[i] / image_width);
+    if (3 * (u - b.x) >= b.width && 3 * (u - b.x) < 2 * b.width && 3 * (v - b.y) >= b.height &&
+        3 * (v - b.y) < 2 * b.height) {
+      central.push_back(object.cloud.points[i].z());
+    }
+  }
+  float z_mid = std::numeric_limits<float>::quiet_NaN();
+  if (!central.empty() && config.foreground_depth_band_m > 0) {
+    auto mid = central.begin() + static_cast<std::ptrdiff_t>(central.size() / 2);
+    std::nth_element(central.begin(), mid, central.end());
+    z_mid = *mid;
+  }
+  PointCloud kept;
+  std::vector<std::uint32_t> pixels;
+  for (std::size_t i = 0; i < object.cloud.size(); ++i) {
+    const Eigen::Vector3f& p = object.cloud.points[i];
+    if (plane && plane->SignedDistance(p.cast<double>()) < config.support_clearance_m) continue;
+    if (std::isfinite(z_mid) && std::abs(p.z() - z_mid) > config.foreground_depth_band_m) continue;
+    kept.points.push_back(p);
+    if (object.cloud.has_colors()) kept.colors.push_back(object.cloud.colors[i]);
+    pixels.push_back(object.pixel_indices[i]);
+  }
+  kept.width = static_cast<std::uint32_t>(kept.points.size());
+  kept.frame_id = object.cloud.frame_id;
+  object.cloud = std::move(kept);
+  object.pixel_indices = std::move(pixels);
+}
+
+// The scene without the object's own surface: those points are what the hand
+// closes on, not obstacles.
+PointCloud ObstaclesAround(const PointCloud& scene, const PointCloud& object, float exclusion_m) {
+  const PointKdTree tree(object.points);
+  std::vector<Eigen::Vector3f> kept;
+  kept.reserve(scene.size());
+  for (const Eigen::Vector3f& p : scene.points) {
+    if (!tree.AnyWithin(p, exclusion_m)) kept.push_back(p);
+  }
+  return PointCloud::Unorganized(std::move(kept), scene.frame_id);
 }
 
 MaybeError ValidateRequest(const RgbdImages& images, const DetectionPlanRequest& request,
@@ -123,7 +173,9 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
     if (labelled.size() >= (request.target_class.empty() ? request.max_objects : 1)) break;
     Result<LabelledCloud> cut =
         CutLabelledCloud(scene.organized, d, static_cast<std::uint32_t>(labelled.size() + 1));
-    if (cut.ok()) labelled.push_back(std::move(cut).value());
+    if (!cut.ok()) continue;
+    KeepForeground(*cut, plan.support_plane, config_, images.intrinsics.width_px);
+    labelled.push_back(std::move(cut).value());
   }
   lap("labelled_clouds");
   if (labelled.empty()) {
@@ -180,9 +232,11 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
     obj.collision_box = fit.box;
     obj.centroid_F = fit.centroid;
 
+    const PointCloud obstacles = ObstaclesAround(scene.obstacles, segment.points,
+                                                 static_cast<float>(config_.obstacle_exclusion_m));
     AntipodalRequest grasp_request;
     grasp_request.object = &segment.points;
-    grasp_request.scene = &scene.obstacles;
+    grasp_request.scene = &obstacles;
     if (scene.plane) grasp_request.support_plane_F = scene.plane->plane;
     grasp_request.gripper = request.gripper;
     grasp_request.object_id = obj.id;

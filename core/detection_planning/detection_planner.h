@@ -31,7 +31,17 @@ struct DetectionPlannerConfig {
   AntipodalSamplerConfig antipodal;
   double scene_voxel_m = 0.01;      // the scene as obstacles and for the support plane
   double plane_distance_m = 0.015;  // support plane RANSAC band (depth noise grows with range)
-  int threads = 2;                  // segmentation workers
+  // Before segmentation each labelled cloud loses the support plane's points
+  // (and what lies beyond it) and keeps the foreground: points within this
+  // depth band around the median depth of the box's central third, where the
+  // detected object is. A box also holds the wall or floor behind the object;
+  // 0 keeps every depth.
+  double foreground_depth_band_m = 0.25;
+  double support_clearance_m = 0.01;  // points closer to the plane are the table
+  // Scene points closer than this to an object's points are that object, not an
+  // obstacle for its grasps.
+  double obstacle_exclusion_m = 0.012;
+  int threads = 2;  // segmentation workers
 };
 
 struct DetectionPlanRequest {

@@ -1,9 +1,11 @@
 # Server unit tests and service tests against a real graspd on loopback.
 find_package(nlohmann_json REQUIRED)
 
-add_library(graspd_server_test_support STATIC test_server.cc)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
+add_library(graspd_server_test_support STATIC test_server.cc rgbd_fixtures.cc)
+target_include_directories(graspd_server_test_support SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(graspd_server_test_support PUBLIC graspd_server_lib graspd_core_io
-                      graspd_test_support)
+                      graspd_test_support PRIVATE opencv_core opencv_imgcodecs)
 graspd_target_warnings(graspd_server_test_support)
 
 graspd_test(server_config_test SOURCES server_config_test.cc DEPS graspd_server_config)
@@ -16,6 +18,13 @@ graspd_test(plan_grasps_service_test SOURCES plan_grasps_service_test.cc
 graspd_test(plan_grasps_limits_test SOURCES plan_grasps_limits_test.cc
             DEPS graspd_server_test_support)
 graspd_test(upload_scene_service_test SOURCES upload_scene_service_test.cc
+            DEPS graspd_server_test_support)
+graspd_test(pipeline_b_service_test SOURCES pipeline_b_service_test.cc
+            DEPS graspd_server_test_support)
+graspd_test(track_grasp_service_test SOURCES track_grasp_service_test.cc
+            DEPS graspd_server_test_support opencv_core opencv_imgcodecs opencv_imgproc)
+target_include_directories(track_grasp_service_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+graspd_test(object_model_service_test SOURCES object_model_service_test.cc
             DEPS graspd_server_test_support)
 graspd_test(health_service_test SOURCES health_service_test.cc DEPS graspd_server_test_support)
 graspd_test(graspd_binary_test SOURCES graspd_binary_test.cc

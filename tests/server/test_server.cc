@@ -3,6 +3,7 @@
 #include <google/protobuf/io/coded_stream.h>
 #include <grpcpp/generic/generic_stub.h>
 
+#include <cstdio>
 #include <future>
 
 #include "core/io/cloud_file.h"
@@ -24,6 +25,7 @@ TestServer::TestServer(ServerConfig config, ServiceHooks hooks) {
   auto logger = std::make_shared<StructuredLogger>(config.log_format, config.log_level, &log_);
   server_ = std::make_unique<GraspdServer>(std::move(config), logger, std::move(hooks));
   Result<int> port = server_->Start();
+  if (!port.ok()) std::fprintf(stderr, "test server: %s\n", port.error().ToString().c_str());
   GRASPD_CHECK_MSG(port.ok(), "test server failed to start");
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(-1);
