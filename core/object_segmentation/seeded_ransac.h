@@ -42,13 +42,26 @@ class SeededModel : public Model {
   bool Valid(const Eigen::VectorXf& coefficients) const { return this->isModelValid(coefficients); }
 };
 
+// RANSAC whose coefficient buffer is allocated here, before computeModel:
+// PCL then copies into it instead of reallocating, so no Eigen buffer
+// allocated inside the prebuilt PCL library is freed by graspd's code. (Under
+// a sanitizer Eigen switches its own allocator to a "handmade" aligned one,
+// which cannot free plain-malloc'd PCL buffers; in normal builds both agree.)
+class SizedRansac : public pcl::RandomSampleConsensus<pcl::PointXYZ> {
+ public:
+  SizedRansac(const pcl::SampleConsensusModel<pcl::PointXYZ>::Ptr& model, double threshold)
+      : pcl::RandomSampleConsensus<pcl::PointXYZ>(model, threshold) {
+    model_coefficients_.setZero(static_cast<Eigen::Index>(model->getModelSize()));
+  }
+};
+
 // Refined coefficients that break the model's constraints (a tilt or radius
 // limit) are dropped for the unrefined RANSAC ones, which meet them.
 template <typename Model>
 std::optional<ModelFit> RunSeededRansac(const std::shared_ptr<SeededModel<Model>>& model,
                                         const RansacOptions& options) {
   if (model->getIndices()->size() < model->getSampleSize()) return std::nullopt;
-  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, options.distance_m);
+  SizedRansac ransac(model, options.distance_m);
   ransac.setMaxIterations(options.max_iterations);
   if (!ransac.computeModel()) return std::nullopt;
   pcl::Indices inliers;
@@ -57,7 +70,7 @@ std::optional<ModelFit> RunSeededRansac(const std::shared_ptr<SeededModel<Model>
   ransac.getModelCoefficients(coefficients);
   if (inliers.size() < model->getSampleSize()) return std::nullopt;
 
-  Eigen::VectorXf refined;
+  Eigen::VectorXf refined = Eigen::VectorXf::Zero(coefficients.size());  // see SizedRansac
   model->optimizeModelCoefficients(inliers, coefficients, refined);
   if (refined.size() == coefficients.size() && refined.allFinite() && model->Valid(refined)) {
     coefficients = refined;
