@@ -57,6 +57,37 @@ Scene PrepareScene(const RgbdImages& images, const DetectionPlannerConfig& confi
   return scene;
 }
 
+// The surface the detected object stands on, seen just below it: the image
+// rows from three quarters down the box to three quarters of a box height
+// below it, half a box width to either side. There the table dominates the
+// wall behind the object and the object itself. With gravity the plane must
+// be within 25 degrees of level. std::nullopt when too few points.
+std::optional<Plane> LocalSupportPlane(const PointCloud& organized, const ImageBox& box,
+                                       const std::optional<Eigen::Vector3d>& gravity_C,
+                                       double distance_m) {
+  const int w = static_cast<int>(organized.width), h = static_cast<int>(organized.height);
+  const int u0 = std::max(0, box.x - box.width / 2);
+  const int u1 = std::min(w, box.x + box.width + box.width / 2);
+  const int v0 = std::max(0, box.y + 3 * box.height / 4);
+  const int v1 = std::min(h, box.y + box.height + 3 * box.height / 4);
+  SampledPoints region;
+  for (int v = v0; v < v1; ++v) {
+    for (int u = u0; u < u1; ++u) {
+      const auto i = static_cast<std::uint32_t>(v * w + u);
+      if (IsFinite(organized.points[i])) region.push_back(organized.points[i], i);
+    }
+  }
+  if (region.size() < 50) return std::nullopt;
+  SupportPlaneConfig config;
+  config.distance_threshold_m = distance_m;
+  config.max_tilt_deg = 25.0;
+  if (gravity_C) config.gravity = gravity_C->normalized();
+  std::optional<SupportPlaneResult> plane =
+      EstimateSupportPlane(region, config, Eigen::Vector3d::Zero());
+  if (!plane || plane->inliers.size() < region.size() / 4) return std::nullopt;
+  return plane->plane;
+}
+
 // The points of a detection box that can be the detected object: not the
 // support plane or beyond it, and within the depth band around the box centre.
 void KeepForeground(LabelledCloud& object, const std::optional<Plane>& plane,
@@ -91,6 +122,100 @@ void KeepForeground(LabelledCloud& object, const std::optional<Plane>& plane,
   kept.frame_id = object.cloud.frame_id;
   object.cloud = std::move(kept);
   object.pixel_indices = std::move(pixels);
+}
+
+// A single view sees half of a round object, and the jaws' contacts at its
+// silhouette have normals across the closing axis. When the segmentation
+// fitted a cylinder or a sphere, the grasps are sampled on the fitted surface
+// over the observed extent (points every `step_m`), which is the geometry the
+// class-aware segmentation is for; other segments are used as observed.
+PointCloud CompletedSurface(const ObjectSegment& segment, const std::optional<Plane>& support,
+                            double step_m) {
+  std::vector<Eigen::Vector3f> surface;
+  if (segment.cylinder && segment.cylinder->radius_m > 0) {
+    CylinderModel c = *segment.cylinder;
+    Eigen::Vector3d axis = c.axis_F.normalized();
+    // A cylinder nearly upright on the support, or whose points rise higher
+    // above it than they spread across the view, stands on it: its axis is the
+    // plane's normal (a few hundred noisy points tilt or topple the fitted one).
+    bool standing = support && std::abs(axis.dot(support->normal)) > std::cos(M_PI / 6);
+    if (support && !standing) {
+      const Eigen::Vector3d n = support->normal;
+      double h_lo = 1e9, h_hi = -1e9, w_lo = 1e9, w_hi = -1e9;
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3f& p : segment.points.points) centroid += p.cast<double>();
+      centroid /= static_cast<double>(segment.points.size());
+      const Eigen::Vector3d side = n.cross(centroid).normalized();  // across the view ray
+      for (const Eigen::Vector3f& p : segment.points.points) {
+        h_lo = std::min(h_lo, n.dot(p.cast<double>()));
+        h_hi = std::max(h_hi, n.dot(p.cast<double>()));
+        w_lo = std::min(w_lo, side.dot(p.cast<double>()));
+        w_hi = std::max(w_hi, side.dot(p.cast<double>()));
+      }
+      standing = h_hi - h_lo > 1.5 * (w_hi - w_lo);
+    }
+    if (standing) axis = support->normal;
+    double lo = 1e9, hi = -1e9;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3f& p : segment.points.points) {
+      const double t = axis.dot(p.cast<double>() - c.point_on_axis_F);
+      lo = std::min(lo, t);
+      hi = std::max(hi, t);
+      mean += p.cast<double>();
+    }
+    mean /= static_cast<double>(segment.points.size());
+    // RANSAC on a few hundred noisy points of a half-seen cylinder can fit one
+    // far wider than the object; the visible chord bounds the radius. Then the
+    // axis lies one radius behind the front surface, mid-chord (camera at the origin).
+    const Eigen::Vector3d view = (mean - axis * axis.dot(mean)).normalized();
+    const Eigen::Vector3d across = axis.cross(view).normalized();
+    double a_lo = 1e9, a_hi = -1e9, front = 1e9;
+    for (const Eigen::Vector3f& p : segment.points.points) {
+      a_lo = std::min(a_lo, across.dot(p.cast<double>()));
+      a_hi = std::max(a_hi, across.dot(p.cast<double>()));
+      front = std::min(front, view.dot(p.cast<double>()));
+    }
+    double chord_radius = 0.5 * (a_hi - a_lo);
+    if (chord_radius > 0 && (standing || !(c.radius_m <= 1.3 * chord_radius))) {
+      if (standing) chord_radius = std::min(chord_radius, c.radius_m);
+      c.radius_m = chord_radius;
+      c.point_on_axis_F =
+          0.5 * (a_lo + a_hi) * across + (front + chord_radius) * view + axis.dot(mean) * axis;
+      lo = 1e9;
+      hi = -1e9;
+      for (const Eigen::Vector3f& p : segment.points.points) {
+        const double t = axis.dot(p.cast<double>() - c.point_on_axis_F);
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+    }
+    const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+    const int around = std::max(12, static_cast<int>(2 * M_PI * c.radius_m / step_m));
+    for (double t = lo; t <= hi; t += step_m) {
+      for (int k = 0; k < around; ++k) {
+        const double a = 2 * M_PI * k / around;
+        surface.push_back(
+            (c.point_on_axis_F + t * axis + c.radius_m * (std::cos(a) * e1 + std::sin(a) * e2))
+                .cast<float>());
+      }
+    }
+  } else if (segment.sphere && segment.sphere->radius_m > 0) {
+    const SphereModel& sp = *segment.sphere;
+    const int rings = std::max(6, static_cast<int>(M_PI * sp.radius_m / step_m));
+    for (int i = 0; i <= rings; ++i) {
+      const double polar = M_PI * i / rings;
+      const int around =
+          std::max(1, static_cast<int>(2 * M_PI * sp.radius_m * std::sin(polar) / step_m));
+      for (int k = 0; k < around; ++k) {
+        const double a = 2 * M_PI * k / around;
+        const Eigen::Vector3d d(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a),
+                                std::cos(polar));
+        surface.push_back((sp.center_F + sp.radius_m * d).cast<float>());
+      }
+    }
+  }
+  if (surface.empty()) return segment.points;
+  return PointCloud::Unorganized(std::move(surface), segment.points.frame_id);
 }
 
 // The scene without the object's own surface: those points are what the hand
@@ -168,14 +293,19 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
 
   if (MaybeError e = stop.Check("labelled_clouds")) return *e;
   std::vector<LabelledCloud> labelled;
+  std::vector<std::optional<Plane>> supports;  // what each object stands on
   for (const Detection& d : out.detections) {
     if (!request.target_class.empty() && d.label != request.target_class) continue;
     if (labelled.size() >= (request.target_class.empty() ? request.max_objects : 1)) break;
     Result<LabelledCloud> cut =
         CutLabelledCloud(scene.organized, d, static_cast<std::uint32_t>(labelled.size() + 1));
     if (!cut.ok()) continue;
-    KeepForeground(*cut, plan.support_plane, config_, images.intrinsics.width_px);
+    std::optional<Plane> support =
+        LocalSupportPlane(scene.organized, d.box, request.gravity_C, config_.plane_distance_m);
+    if (!support) support = plan.support_plane;
+    KeepForeground(*cut, support, config_, images.intrinsics.width_px);
     labelled.push_back(std::move(cut).value());
+    supports.push_back(support);
   }
   lap("labelled_clouds");
   if (labelled.empty()) {
@@ -186,13 +316,20 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
   }
 
   if (MaybeError e = stop.Check("segment")) return *e;
+  // One context for every object; with a target there is one object and its own support.
+  const std::optional<Plane> shared_support =
+      request.target_class.empty() ? plan.support_plane : supports.front();
+  if (!request.target_class.empty() && shared_support) {
+    plan.support_plane = shared_support;
+    plan.support_inliers = 0;
+  }
   SegmentationContext context;
   if (request.gravity_C) {
     context.up_F = -request.gravity_C->normalized();
-  } else if (scene.plane) {
-    context.up_F = scene.plane->plane.normal;
+  } else if (shared_support) {
+    context.up_F = shared_support->normal;
   }
-  if (scene.plane) context.support_plane_F = scene.plane->plane;
+  context.support_plane_F = shared_support;
   const ClassMethodTable table =
       request.method_overrides.empty() ? table_ : table_.With(request.method_overrides);
   std::vector<Result<ObjectSegment>> segments =
@@ -224,20 +361,21 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
       out.object_clouds.emplace_back();
       continue;
     }
-    std::vector<std::uint32_t> all(segment.points.size());
+    const std::optional<Plane>& support = supports[k];
+    const PointCloud surface = CompletedSurface(segment, support, config_.completion_step_m);
+    std::vector<std::uint32_t> all(surface.size());
     for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    const BoxFit fit = scene.plane ? FitSupportAlignedBox(segment.points.points, all,
-                                                          scene.plane->plane, 0.0, true)
-                                   : FitPcaBox(segment.points.points, all);
+    const BoxFit fit = support ? FitSupportAlignedBox(surface.points, all, *support, 0.0, true)
+                               : FitPcaBox(surface.points, all);
     obj.collision_box = fit.box;
     obj.centroid_F = fit.centroid;
 
-    const PointCloud obstacles = ObstaclesAround(scene.obstacles, segment.points,
-                                                 static_cast<float>(config_.obstacle_exclusion_m));
+    const PointCloud obstacles =
+        ObstaclesAround(scene.obstacles, surface, static_cast<float>(config_.obstacle_exclusion_m));
     AntipodalRequest grasp_request;
-    grasp_request.object = &segment.points;
+    grasp_request.object = &surface;
     grasp_request.scene = &obstacles;
-    if (scene.plane) grasp_request.support_plane_F = scene.plane->plane;
+    grasp_request.support_plane_F = support;
     grasp_request.gripper = request.gripper;
     grasp_request.object_id = obj.id;
     Result<AntipodalResult> grasps = SampleAntipodalGrasps(grasp_request, config_.antipodal, stop);

@@ -40,7 +40,10 @@ struct DetectionPlannerConfig {
   double support_clearance_m = 0.01;  // points closer to the plane are the table
   // Scene points closer than this to an object's points are that object, not an
   // obstacle for its grasps.
-  double obstacle_exclusion_m = 0.012;
+  double obstacle_exclusion_m = 0.03;
+  // Cylinder and sphere segments are grasped on their fitted surface, sampled
+  // this finely (a single view sees only their front half).
+  double completion_step_m = 0.004;
   int threads = 2;  // segmentation workers
 };
 
