@@ -85,6 +85,7 @@ Result<TrackGraspSession> TrackGraspSession::Create(const v1::TrackGraspSetup& s
   }
   s.tracker_.emplace(tracking);
   s.world_frame_id_ = setup.world_frame_id();
+  s.crop_to_target_ = setup.crop_to_target();
   return s;
 }
 
@@ -113,6 +114,7 @@ Result<v1::TrackGraspResponse> TrackGraspSession::AddFrame(const v1::TrackFrame&
     request.target_box = found->detection->box;
     request.gripper = gripper_;
     request.max_grasps = 1;
+    request.crop_to_target = crop_to_target_;
     Result<DepthPlanResult> planned = models_->depth_planner().Plan(request);
     if (!planned.ok()) return planned.error();
     if (!planned->grasps_C.empty()) {

@@ -41,6 +41,7 @@ class TrackGraspSession {
   Gripper gripper_;
   std::optional<Plane> table_W_;
   std::string world_frame_id_;
+  bool crop_to_target_ = false;
   std::optional<GraspTracker> tracker_;
   std::uint32_t frame_index_ = 0;
 };

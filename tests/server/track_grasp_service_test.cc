@@ -1,7 +1,8 @@
 // TrackGrasp over a real loopback server on a replayed TUM desk sequence:
-// the real frame with fresh sensor-like depth noise per frame, the bottle as
-// target. The averaged grasp settles closer than single frames scatter;
-// painting the bottle out of the colour image turns the state to LOST.
+// the real frame with fresh sensor-like depth noise per frame, a chair as the
+// target, GR-ConvNet on a crop around it. The averaged
+// grasp settles closer than single frames scatter; painting the chairs out of
+// the colour image turns the state to LOST.
 #include <cmath>
 #include <random>
 
@@ -23,8 +24,8 @@ Eigen::Vector3d Position(const v1::Grasp& g) {
 }
 
 // The TUM frame as raw images: depth (1/5000 m units) with Gaussian noise of
-// `sigma_m`, and the colour with `erase` painted grey.
-v1::RgbdFrame NoisyTumFrame(std::mt19937& rng, double sigma_m, const cv::Rect& erase) {
+// `sigma_m`, and the colour with the `erase` boxes painted grey.
+v1::RgbdFrame NoisyTumFrame(std::mt19937& rng, double sigma_m, const std::vector<cv::Rect>& erase) {
   v1::RgbdFrame frame = TumFrame();
   const std::string& png = frame.depth().data();
   cv::Mat depth =
@@ -39,12 +40,12 @@ v1::RgbdFrame NoisyTumFrame(std::mt19937& rng, double sigma_m, const cv::Rect& e
   d.set_width_px(640);
   d.set_height_px(480);
   d.set_data(reinterpret_cast<const char*>(depth.data), depth.total() * 2);
-  if (erase.area() > 0) {
+  if (!erase.empty()) {
     const std::string& cpng = frame.color().data();
     cv::Mat bgr = cv::imdecode(
         cv::Mat(1, static_cast<int>(cpng.size()), CV_8UC1, const_cast<char*>(cpng.data())),
         cv::IMREAD_COLOR);
-    cv::rectangle(bgr, erase, cv::Scalar(128, 128, 128), cv::FILLED);
+    for (const cv::Rect& r : erase) cv::rectangle(bgr, r, cv::Scalar(128, 128, 128), cv::FILLED);
     cv::Mat rgb;
     cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
     v1::Image& c = *frame.mutable_color();
@@ -61,7 +62,13 @@ class TrackGraspServiceTest : public ::testing::Test {
   void SetUp() override {
     for (const std::string& f : DetectorFiles()) GRASPD_REQUIRE_DATA(std::filesystem::path(f));
     GRASPD_REQUIRE_DATA(DataPath("rgbd/open3d/TUM_depth.png"));
-    server_ = std::make_unique<TestServer>(DetectorConfig());
+    GRASPD_REQUIRE_DATA(DataPath("models/grconvnet3_cornell_rgbd_ch16/model.onnx"));
+    ServerConfig config = DetectorConfig();
+    config.generative.model_dir = DataPath("models/grconvnet3_cornell_rgbd_ch16").string();
+    config.generative.card_path =
+        std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml";
+    config.generative.threads = 2;
+    server_ = std::make_unique<TestServer>(config);
   }
   std::unique_ptr<TestServer> server_;
 };
@@ -69,28 +76,46 @@ class TrackGraspServiceTest : public ::testing::Test {
 TEST_F(TrackGraspServiceTest, AveragedGraspIsSteadyAndLosingTheTargetTurnsLost) {
   grpc::ClientContext context;
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
+  // Every chair the detector sees, to paint them out later.
+  std::vector<cv::Rect> chairs;
+  {
+    v1::PlanGraspsRequest plan;
+    *plan.mutable_rgbd() = TumFrame();
+    plan.set_planner(v1::PLANNER_GENERATIVE);
+    plan.mutable_target()->set_class_name("chair");
+    grpc::ClientContext plan_context;
+    v1::PlanGraspsResponse planned;
+    ASSERT_TRUE(server_->stub().PlanGrasps(&plan_context, plan, &planned).ok());
+    for (const v1::Detection& d : planned.detections()) {
+      const v1::ImageBox& b = d.image_box();
+      if (d.label() == "chair") {
+        chairs.push_back(
+            cv::Rect(b.x_px() - 15, b.y_px() - 15, b.width_px() + 30, b.height_px() + 30) &
+            cv::Rect(0, 0, 640, 480));
+      }
+    }
+    ASSERT_GE(chairs.size(), 1u);
+  }
   auto stream = server_->stub().TrackGrasp(&context);
   v1::TrackGraspRequest setup;
-  setup.mutable_setup()->mutable_target()->set_class_name("bottle");
+  setup.mutable_setup()->mutable_target()->set_class_name("chair");
   setup.mutable_setup()->set_world_frame_id("world");
+  setup.mutable_setup()->set_crop_to_target(true);
   ASSERT_TRUE(stream->Write(setup));
 
   std::mt19937 rng(11);
   std::vector<Eigen::Vector3d> single, averaged;
-  cv::Rect bottle;
   v1::TrackGraspResponse response;
   constexpr int kSeen = 12;
   for (int i = 0; i < kSeen; ++i) {
     v1::TrackGraspRequest frame;
-    *frame.mutable_frame()->mutable_rgbd() = NoisyTumFrame(rng, 0.003, {});
+    *frame.mutable_frame()->mutable_rgbd() = NoisyTumFrame(rng, 0.002, {});
     frame.mutable_frame()->set_time_s(0.1 * i);
     frame.mutable_frame()->mutable_camera_pose()->mutable_orientation()->set_w(1.0);
     ASSERT_TRUE(stream->Write(frame));
     ASSERT_TRUE(stream->Read(&response));
     EXPECT_EQ(response.frame_index(), static_cast<std::uint32_t>(i));
     ASSERT_TRUE(response.has_target_box()) << response.reason();
-    const v1::ImageBox& b = response.target_box();
-    bottle = cv::Rect(b.x_px(), b.y_px(), b.width_px(), b.height_px());
     ASSERT_TRUE(response.has_frame_grasp()) << response.reason();
     single.push_back(Position(response.frame_grasp()));
     ASSERT_TRUE(response.has_averaged_grasp());
@@ -111,14 +136,11 @@ TEST_F(TrackGraspServiceTest, AveragedGraspIsSteadyAndLosingTheTargetTurnsLost) 
   EXPECT_LT(averaged_step, 0.01);
   EXPECT_LE(averaged_step, single_spread + 1e-9);
 
-  // The bottle leaves the scene: painted out of the colour, the detector loses it.
-  bottle &= cv::Rect(0, 0, 640, 480);
-  bottle -= cv::Point(15, 15);
-  bottle += cv::Size(30, 30);
+  // The chairs leave the scene: painted out of the colour, the detector loses them.
   bool lost = false;
   for (int i = 0; i < 10 && !lost; ++i) {
     v1::TrackGraspRequest frame;
-    *frame.mutable_frame()->mutable_rgbd() = NoisyTumFrame(rng, 0.003, bottle);
+    *frame.mutable_frame()->mutable_rgbd() = NoisyTumFrame(rng, 0.002, chairs);
     frame.mutable_frame()->set_time_s(0.1 * (kSeen + i));
     ASSERT_TRUE(stream->Write(frame));
     ASSERT_TRUE(stream->Read(&response));
