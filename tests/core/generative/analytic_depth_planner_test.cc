@@ -97,7 +97,8 @@ TEST(AnalyticDepthPlannerTest, ImplausibleDepthIsInvalidArgument) {
   ASSERT_FALSE(res.ok());
   EXPECT_EQ(res.error().code, ErrorCode::kInvalidArgument);
   EXPECT_EQ(res.error().field, "rgbd.depth");
-  DepthPlanRequest r = BlockScene().Request();
+  const BlockScene fresh;  // Request() points into it: it must outlive the call
+  DepthPlanRequest r = fresh.Request();
   r.gripper.max_opening_m = -1;
   auto bad_gripper = MakeAnalyticDepthPlanner()->Plan(r);
   ASSERT_FALSE(bad_gripper.ok());
