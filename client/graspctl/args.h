@@ -36,8 +36,9 @@ struct SceneSource {
 
 struct PlanArgs {
   SceneSource scene;
-  std::string planner = "box";               // box | auto | antipodal | generative
-  std::string target;                        // a detector class (needs an RGB-D scene)
+  std::string planner =
+      "auto";          // auto (box, or pipeline B with a target) | box | antipodal | generative
+  std::string target;  // a detector class (needs an RGB-D scene)
   std::optional<std::array<double, 6>> roi;  // xmin,ymin,zmin,xmax,ymax,zmax (m)
   // max_opening_m[,finger_depth_m,finger_width_m,finger_thickness_m,opening_margin_m,max_force_n]
   std::vector<double> gripper;

@@ -21,7 +21,7 @@ TEST(PlanRequestTest, ExampleSendsTheSyntheticSceneAsPackedCloud) {
   EXPECT_EQ(cloud.data().size(), 640u * 480u * 16u);
   EXPECT_EQ(cloud.frame_id(), "camera");
   ASSERT_TRUE(loaded->cloud);
-  EXPECT_EQ(loaded->request.planner(), graspd::v1::PLANNER_BOX);
+  EXPECT_EQ(loaded->request.planner(), graspd::v1::PLANNER_AUTO);
   // The packed bytes decode back to the same points.
   PackedCloudView view;
   view.width = cloud.width();
@@ -98,6 +98,36 @@ TEST(BenchTest, NearestRankPercentiles) {
   EXPECT_DOUBLE_EQ(Percentile(v, 0), 1);
   EXPECT_DOUBLE_EQ(Percentile({}, 50), 0);
   EXPECT_DOUBLE_EQ(Percentile({7}, 99), 7);
+}
+
+TEST(PlanRequestTest, RgbdFilesBecomeAnRgbdFrameWithTheTarget) {
+  const auto dir = graspd::testing::DataPath("rgbd/open3d");
+  GRASPD_REQUIRE_DATA(dir / "TUM_depth.png");
+  PlanArgs args;
+  args.scene.depth_path = (dir / "TUM_depth.png").string();
+  args.scene.color_path = (dir / "TUM_color.png").string();
+  args.scene.intrinsics_path = (dir / "camera_primesense.json").string();  // Open3D layout
+  args.scene.depth_scale_m = 0.0002;
+  args.target = "bottle";
+  auto loaded = LoadPlan(args, true);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().ToString();
+  const graspd::v1::RgbdFrame& f = loaded->request.rgbd();
+  EXPECT_EQ(f.depth().encoding(), graspd::v1::IMAGE_ENCODING_PNG);  // 16-bit PNG sent as is
+  EXPECT_DOUBLE_EQ(f.depth().depth_scale_m(), 0.0002);
+  EXPECT_EQ(f.color().encoding(), graspd::v1::IMAGE_ENCODING_PNG);
+  EXPECT_EQ(f.intrinsics().width_px(), 640u);
+  EXPECT_DOUBLE_EQ(f.intrinsics().fx_px(), 525.0);
+  EXPECT_DOUBLE_EQ(f.intrinsics().cy_px(), 239.5);
+  EXPECT_EQ(loaded->request.target().class_name(), "bottle");
+  EXPECT_EQ(loaded->request.planner(), graspd::v1::PLANNER_AUTO);
+  ASSERT_TRUE(loaded->cloud);  // decoded locally for --png / --ply
+  EXPECT_TRUE(loaded->cloud->organized());
+  EXPECT_GT(loaded->cloud->CountFinite(), 100000u);
+
+  args.scene.intrinsics_path = (dir / "TUM_color.png").string();  // not JSON
+  auto bad = LoadPlan(args, false);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().ToString().find("intrinsics JSON"), std::string::npos);
 }
 
 }  // namespace
