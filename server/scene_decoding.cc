@@ -7,6 +7,7 @@
 
 #include "core/io/packed_cloud.h"
 #include "core/io/rgbd_image.h"
+#include "proto/convert/rgbd_conversion.h"
 
 namespace graspd::server {
 namespace {
@@ -52,39 +53,6 @@ Result<CloudPtr> DecodeFile(const v1::CloudFile& in) {
   if (!in.frame_id().empty()) cloud->frame_id = in.frame_id();
   if (cloud->empty()) return InvalidArgument("cloud_file.data", "the file holds no points");
   return Share(std::move(cloud));
-}
-
-Result<ImageView> ToImageView(const v1::Image& in, const std::string& field) {
-  ImageView view;
-  view.width_px = in.width_px();
-  view.height_px = in.height_px();
-  view.data = in.data();
-  if (in.depth_scale_m() != 0) view.depth_scale_m = in.depth_scale_m();
-  switch (in.encoding()) {
-    case v1::IMAGE_ENCODING_RGB8:
-      view.encoding = ImageEncoding::kRgb8;
-      break;
-    case v1::IMAGE_ENCODING_DEPTH_U16:
-      view.encoding = ImageEncoding::kDepthU16;
-      break;
-    case v1::IMAGE_ENCODING_DEPTH_F32:
-      view.encoding = ImageEncoding::kDepthF32;
-      break;
-    case v1::IMAGE_ENCODING_PNG:
-      view.encoding = ImageEncoding::kPng;
-      break;
-    case v1::IMAGE_ENCODING_JPEG:
-      view.encoding = ImageEncoding::kJpeg;
-      break;
-    default:
-      return InvalidArgument(
-          field + ".encoding",
-          in.encoding() == 0 ? "required" : "unknown value " + std::to_string(in.encoding()));
-  }
-  if (!(view.depth_scale_m > 0) || !std::isfinite(view.depth_scale_m)) {
-    return InvalidArgument(field + ".depth_scale_m", "must be positive and finite");
-  }
-  return view;
 }
 
 Result<CloudPtr> DecodeRgbdCloud(const v1::RgbdFrame& in) {
@@ -150,24 +118,6 @@ Result<PointCloud> DecodePackedCloud(const v1::PackedPointCloud& in, const std::
     view.fields.push_back(PackedField{f.name(), f.offset_bytes(), *type, f.count()});
   }
   return UnpackCloud(view, field);
-}
-
-Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& in, const std::string& field) {
-  if (!in.has_depth() || in.depth().data().empty()) {
-    return InvalidArgument(field + ".depth.data", "empty");
-  }
-  Result<ImageView> depth = ToImageView(in.depth(), field + ".depth");
-  if (!depth.ok()) return depth.error();
-  std::optional<ImageView> color;
-  if (in.has_color() && !in.color().data().empty()) {
-    Result<ImageView> c = ToImageView(in.color(), field + ".color");
-    if (!c.ok()) return c.error();
-    color = *c;
-  }
-  const v1::CameraIntrinsics& k = in.intrinsics();
-  PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
-                               k.fy_px(),    k.cx_px(),     k.cy_px()};
-  return DecodeRgbd(*depth, color ? &*color : nullptr, intrinsics, field);
 }
 
 }  // namespace graspd::server

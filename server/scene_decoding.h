@@ -15,6 +15,7 @@
 #include "core/io/cloud_file.h"
 #include "core/io/rgbd_image.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
+#include "proto/convert/rgbd_conversion.h"
 #include "server/scene_store.h"
 
 namespace graspd::server {
@@ -24,10 +25,6 @@ Result<std::shared_ptr<const PointCloud>> DecodeScene(const v1::PlanGraspsReques
 
 // A packed cloud (UnpackCloud); errors name `field` ("cloud", "view.cloud").
 Result<PointCloud> DecodePackedCloud(const v1::PackedPointCloud& cloud, const std::string& field);
-
-// An RGB-D frame decoded for the image pipelines (B, C), not back-projected.
-// Errors as DecodeScene's, with `field` as the prefix ("rgbd", "view.rgbd").
-Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& frame, const std::string& field);
 
 // PCD unless the bytes start like a PLY file; an explicit format wins.
 Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::string_view bytes,

@@ -5,6 +5,7 @@
 #include "core/io/rgbd_image.h"
 #include "core/scene/synthetic_tabletop_scene.h"
 #include "proto/convert/packed_cloud_conversion.h"
+#include "proto/convert/rgbd_conversion.h"
 
 namespace graspd::graspctl {
 namespace {
@@ -17,39 +18,11 @@ void SetVector(v1::Vector3* out, double x, double y, double z) {
   out->set_z(z);
 }
 
-ImageView ToView(const v1::Image& image) {
-  ImageView view;
-  view.width_px = image.width_px();
-  view.height_px = image.height_px();
-  view.data = image.data();
-  view.depth_scale_m = image.depth_scale_m() > 0 ? image.depth_scale_m() : 0.001;
-  switch (image.encoding()) {
-    case v1::IMAGE_ENCODING_RGB8:
-      view.encoding = ImageEncoding::kRgb8;
-      break;
-    case v1::IMAGE_ENCODING_DEPTH_F32:
-      view.encoding = ImageEncoding::kDepthF32;
-      break;
-    case v1::IMAGE_ENCODING_PNG:
-      view.encoding = ImageEncoding::kPng;
-      break;
-    case v1::IMAGE_ENCODING_JPEG:
-      view.encoding = ImageEncoding::kJpeg;
-      break;
-    default:
-      view.encoding = ImageEncoding::kDepthU16;
-  }
-  return view;
-}
-
 // The organized cloud of the frame, for --png / --ply.
 Result<PointCloud> RgbdFrameToCloud(const v1::RgbdFrame& frame) {
-  const v1::CameraIntrinsics& k = frame.intrinsics();
-  const PinholeIntrinsics intrinsics{k.width_px(), k.height_px(), k.fx_px(),
-                                     k.fy_px(),    k.cx_px(),     k.cy_px()};
-  const ImageView depth = ToView(frame.depth());
-  const ImageView color = ToView(frame.color());
-  return RgbdToCloud(depth, frame.has_color() ? &color : nullptr, intrinsics, "rgbd");
+  Result<RgbdImages> images = DecodeRgbdFrame(frame, "rgbd");
+  if (!images.ok()) return images.error();
+  return BackProjectRgbd(*images);
 }
 
 }  // namespace
