@@ -12,15 +12,6 @@
 namespace graspd::server {
 namespace {
 
-// 0 = keep; negative or non-finite is an error.
-MaybeError Override(double requested, double& target, const std::string& field) {
-  if (!std::isfinite(requested) || requested < 0) {
-    return InvalidArgument(field, "must be positive, or 0 for the server default");
-  }
-  if (requested > 0) target = requested;
-  return std::nullopt;
-}
-
 v1::ViewStatus ToProto(ViewStatus status) {
   switch (status) {
     case ViewStatus::kInitialized:
@@ -80,7 +71,8 @@ Result<ObjectModelSession> ObjectModelSession::Create(
         {o.max_fitness_m(), &model.max_fitness_m, "max_fitness_m"},
         {o.min_overlap(), &model.min_overlap, "min_overlap"},
         {o.max_correspondence_m(), &model.max_correspondence_m, "max_correspondence_m"}}) {
-    if (auto e = Override(value, *target, std::string("setup.options.") + name)) return *e;
+    if (auto e = OverrideUnlessZero(value, *target, std::string("setup.options.") + name))
+      return *e;
   }
   if (auto e = ValidateObjectModelConfig(model)) {
     e->field = "setup.options." + e->field;

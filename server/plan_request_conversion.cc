@@ -25,16 +25,6 @@ MaybeError CheckFinite(const v1::Vector3& v, const std::string& field) {
 
 Eigen::Vector3d ToEigen(const v1::Vector3& v) { return {v.x(), v.y(), v.z()}; }
 
-// 0 = default; negative or non-finite is an error.
-MaybeError Override(double requested, double& target, const std::string& field) {
-  if (!std::isfinite(requested) || requested < 0) {
-    return InvalidArgument(
-        field, "must be positive, or 0 for the server default (got " + Number(requested) + ")");
-  }
-  if (requested > 0) target = requested;
-  return std::nullopt;
-}
-
 // Which pipeline serves the request (see PlanRoute).
 MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out) {
   const int value = request.planner();
@@ -180,18 +170,20 @@ MaybeError ConvertTarget(const v1::Target& target, TabletopRequest& out) {
 }
 
 MaybeError ApplySegmentation(const v1::SegmentationOptions& s, TabletopPlannerConfig& config) {
-  if (auto e = Override(s.voxel_size_m(), config.voxel_size_m, "segmentation.voxel_size_m")) {
+  if (auto e =
+          OverrideUnlessZero(s.voxel_size_m(), config.voxel_size_m, "segmentation.voxel_size_m")) {
     return e;
   }
-  if (auto e = Override(s.plane_distance_m(), config.plane_distance_m,
-                        "segmentation.plane_distance_m")) {
+  if (auto e = OverrideUnlessZero(s.plane_distance_m(), config.plane_distance_m,
+                                  "segmentation.plane_distance_m")) {
     return e;
   }
-  if (auto e = Override(s.cluster_tolerance_m(), config.cluster_tolerance_m,
-                        "segmentation.cluster_tolerance_m")) {
+  if (auto e = OverrideUnlessZero(s.cluster_tolerance_m(), config.cluster_tolerance_m,
+                                  "segmentation.cluster_tolerance_m")) {
     return e;
   }
-  if (auto e = Override(s.box_margin_m(), config.box_margin_m, "segmentation.box_margin_m")) {
+  if (auto e =
+          OverrideUnlessZero(s.box_margin_m(), config.box_margin_m, "segmentation.box_margin_m")) {
     return e;
   }
   if (s.min_cluster_points() > 0) {
@@ -207,6 +199,15 @@ MaybeError ApplySegmentation(const v1::SegmentationOptions& s, TabletopPlannerCo
 
 }  // namespace
 
+MaybeError OverrideUnlessZero(double requested, double& target, const std::string& field) {
+  if (!std::isfinite(requested) || requested < 0) {
+    return InvalidArgument(
+        field, "must be positive, or 0 for the server default (got " + Number(requested) + ")");
+  }
+  if (requested > 0) target = requested;
+  return std::nullopt;
+}
+
 Result<Gripper> ConvertGripper(const v1::Gripper& in, const Gripper& defaults) {
   Gripper g = defaults;
   if (!in.name().empty()) g.name = in.name();
@@ -221,8 +222,8 @@ Result<Gripper> ConvertGripper(const v1::Gripper& in, const Gripper& defaults) {
                          "finger_width_m", "finger_thickness_m", "opening_margin_m",
                          "max_force_n"};
   for (std::size_t i = 0; i < std::size(members); ++i) {
-    if (auto e =
-            Override(members[i].first, *members[i].second, std::string("gripper.") + names[i])) {
+    if (auto e = OverrideUnlessZero(members[i].first, *members[i].second,
+                                    std::string("gripper.") + names[i])) {
       return *e;
     }
   }

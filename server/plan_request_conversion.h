@@ -42,6 +42,10 @@ Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,
 // INVALID_ARGUMENT when the workspace names a frame other than the scene's.
 MaybeError CheckWorkspaceFrame(const PlanSettings& settings, const std::string& scene_frame_id);
 
+// A request's override of a server default: 0 keeps `target`, a positive value
+// replaces it; negative or non-finite is INVALID_ARGUMENT naming `field`.
+MaybeError OverrideUnlessZero(double requested, double& target, const std::string& field);
+
 // Gripper with 0-valued members taken from `defaults`; negative or non-finite
 // members, and inconsistent results, are INVALID_ARGUMENT "gripper.<member>".
 Result<Gripper> ConvertGripper(const v1::Gripper& gripper, const Gripper& defaults);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/stage_timing.h"
+#include "core/generative/depth_checks.h"
 #include "core/generative/depth_grasp_planner.h"
 #include "server/plan_request_conversion.h"
 #include "server/plan_response_conversion.h"
@@ -25,19 +26,6 @@ v1::TrackState ToProto(TrackState state) {
       return v1::TRACK_STATE_LOST;
   }
   return v1::TRACK_STATE_UNSPECIFIED;
-}
-
-double MedianDepth(const DepthImage& depth) {
-  std::vector<float> valid;
-  valid.reserve(depth.depth_m.size() / 4);
-  for (std::size_t i = 0; i < depth.depth_m.size(); i += 4) {  // every 4th pixel is plenty
-    const float z = depth.depth_m[i];
-    if (z > 0 && std::isfinite(z)) valid.push_back(z);
-  }
-  if (valid.empty()) return std::nan("");
-  auto mid = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
-  std::nth_element(valid.begin(), mid, valid.end());
-  return *mid;
 }
 
 void OverrideWindow(std::uint32_t requested, int& target) {
@@ -103,7 +91,7 @@ Result<v1::TrackGraspResponse> TrackGraspSession::AddFrame(const v1::TrackFrame&
   TrackedFrame tracked;
   tracked.time_s = frame.time_s();
   tracked.camera_to_table_m = table_W_ ? std::abs(table_W_->SignedDistance(X_WC->translation()))
-                                       : MedianDepth(images->depth);
+                                       : MedianValidDepth(images->depth.depth_m);
   response.set_camera_to_table_m(tracked.camera_to_table_m);
   if (found->detection) {
     ToProtoImageBox(found->detection->box, *response.mutable_target_box());

@@ -14,7 +14,8 @@ std::string Num(double v) {
   return s.str();
 }
 
-// The median of the valid depths (every 3rd pixel is plenty); NaN when none.
+}  // namespace
+
 double MedianValidDepth(const std::vector<float>& depth_m) {
   std::vector<float> valid;
   valid.reserve(depth_m.size() / 3 + 1);
@@ -33,8 +34,6 @@ double MedianValidDepth(const std::vector<float>& depth_m) {
   std::nth_element(valid.begin(), mid, valid.end());
   return *mid;
 }
-
-}  // namespace
 
 MaybeError ValidateDepthPlanRequest(const DepthPlanRequest& r, bool needs_colour) {
   if (r.depth == nullptr) return InvalidArgument("rgbd.depth", "a depth image is required");

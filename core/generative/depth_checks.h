@@ -2,6 +2,8 @@
 // Validation shared by the depth-image planners (the errors documented on
 // DepthGraspPlanner::Plan). Thread-safe.
 
+#include <vector>
+
 #include "core/common/result.h"
 #include "core/generative/depth_grasp_planner.h"
 
@@ -12,6 +14,10 @@ namespace graspd {
 // millimetres declared as metres.
 inline constexpr double kMinMedianDepthM = 0.02;
 inline constexpr double kMaxMedianDepthM = 20.0;
+
+// The median of the valid (finite, > 0) depths, sampling every 3rd pixel (all
+// of them when that finds none); NaN when there are none.
+double MedianValidDepth(const std::vector<float>& depth_m);
 
 // INVALID_ARGUMENT naming "rgbd.depth", "rgbd.color", "rgbd.intrinsics.<member>",
 // "target.image_box", "crop_size_px" or "gripper.<member>"; std::nullopt when the
