@@ -34,6 +34,7 @@ graspd_fuzzer(robotiq_reply DEPS graspd_core_common)
 graspd_fuzzer(robotiq_sim DEPS graspd_sim_grippers)
 graspd_fuzzer(ur_script DEPS graspd_sim_ur_controller)
 graspd_fuzzer(cell_config DEPS graspd_bridge_cell)
+graspd_fuzzer(pick_job DEPS graspd_bridge_app)
 
 # Image decoding (RGB-D scenes of PlanGrasps, capture depth).
 graspd_fuzzer(rgbd DEPS graspd_proto_convert)
@@ -41,6 +42,9 @@ graspd_fuzzer(rgbd DEPS graspd_proto_convert)
 # The server's request validation and scene decoding (PlanGrasps), and its --config YAML.
 graspd_fuzzer(plan_request DEPS graspd_server_conversion)
 graspd_fuzzer(server_config DEPS graspd_server_config)
+# Whole client streams (varint-delimited messages): ReconstructCapture, AnalyzeDemonstration.
+graspd_fuzzer(capture_request DEPS graspd_server_capture)
+graspd_fuzzer(demonstration_request DEPS graspd_server_demonstration)
 
 # `fuzzers`: every target above (scripts/fuzz_test.sh builds this one).
 get_property(_graspd_fuzzers GLOBAL PROPERTY GRASPD_FUZZERS)

@@ -7,6 +7,7 @@ import math
 import os
 import shutil
 import struct
+import subprocess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CORPUS = os.path.join(ROOT, "fuzz", "corpus")
@@ -332,6 +333,92 @@ def server_config():
                 os.path.join(CORPUS, "server_config", "graspd.example.yaml"))
 
 
+def encode(message, text):
+    """A graspd.v1 message from protobuf text format, encoded by protoc."""
+    proto = os.path.join(ROOT, "proto")
+    files = [os.path.join("graspd", "v1", f) for f in sorted(os.listdir(os.path.join(proto, "graspd", "v1")))
+             if f.endswith(".proto")]
+    return subprocess.run(["protoc", "-I", proto, "--encode=graspd.v1." + message] + files,
+                          input=text.encode(), stdout=subprocess.PIPE, check=True, cwd=proto).stdout
+
+
+def delimited(message, texts):
+    """Messages as one stream: each preceded by its length as a varint."""
+    return b"".join(varint(len(m)) + m for m in (encode(message, t) for t in texts))
+
+
+def text_bytes(data):
+    return '"' + "".join("\\%03o" % b for b in data) + '"'
+
+
+def pick_job():
+    down = "orientation { x: 1 w: 0 }"  # tool z pointing down
+    grasp = lambda x, y, z: ("grasps { pose { position { x: %g y: %g z: %g } %s } opening_m: 0.06 "
+                             "force_n: 40 score: 0.9 }" % (x, y, z, down))
+    put("pick_job", "reachable_with_place",
+        encode("PickJob", 'job_id: "j1" %s %s place_pose { position { x: 0.1 y: 0.4 z: 0.1 } %s } '
+               "speed_scale: 0.5 lift_m: 0.1" % (grasp(0.4, 0.1, 0.05), grasp(0.45, 0.0, 0.05), down)))
+    put("pick_job", "lift_only_defaults", encode("PickJob", grasp(0.3, -0.2, 0.08)))
+    put("pick_job", "out_of_reach", encode("PickJob", grasp(2.0, 0.0, 0.05) + grasp(0.0, 0.0, -0.5)))
+    put("pick_job", "nan_lift", encode("PickJob", grasp(0.4, 0.1, 0.05) + " lift_m: nan speed_scale: 1"))
+
+
+def capture_request():
+    w, h = 8, 6
+    image = png(w, h, 8, 2, [b"".join(bytes((u * 30, v * 40, 128)) for u in range(w)) for v in range(h)])
+    header = ('header { frame_id: "world" camera { intrinsics { width_px: %d height_px: %d fx_px: 10 '
+              "fy_px: 10 cx_px: 4 cy_px: 3 distortion: [0.01, 0, 0, 0] } } pose_convention: %s "
+              "frame_count: 2 meters_per_unit: 0.5 }")
+    frame = lambda i, x: ("frame { index: %d name: \"f%d.png\" image_size_bytes: %d camera_to_world: "
+                          "[1, 0, 0, %g, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1] "
+                          "features { id: 7 position { x: 0 y: 0 z: 2 } } }" % (i, i, len(image), x))
+    half = len(image) // 2
+    chunks = ["chunk: " + text_bytes(image[:half]), "chunk: " + text_bytes(image[half:])]
+    put("capture_request", "two_png_frames",
+        delimited("ReconstructCaptureRequest", [header % (w, h, "POSE_CONVENTION_OPENCV"),
+                                                frame(0, 0.0)] + chunks + [frame(1, 0.2)] + chunks))
+    depth = "".join("\\%03o" % b for b in struct.pack("<%dH" % (4 * 3), *([500] * 12)))
+    put("capture_request", "opengl_with_depth",
+        delimited("ReconstructCaptureRequest",
+                  [(header % (w, h, "POSE_CONVENTION_OPENGL")).replace("frame_count: 2", "frame_count: 1"),
+                   frame(0, 0.0)[:-1] + ' depth { width_px: 4 height_px: 3 encoding: IMAGE_ENCODING_DEPTH_U16 '
+                   'depth_scale_m: 0.001 data: "%s" } }' % depth, "chunk: " + text_bytes(image)]))
+    with open(os.path.join(CORPUS, "ply", os.listdir(os.path.join(CORPUS, "ply"))[0]), "rb") as f:
+        ply_bytes = f.read()
+    put("capture_request", "cloud",
+        delimited("ReconstructCaptureRequest",
+                  ['header { frame_id: "world" cloud_size_bytes: %d }' % len(ply_bytes),
+                   "chunk: " + text_bytes(ply_bytes)]))
+
+
+def demonstration_request():
+    with open(os.path.join(CORPUS, "obj", "cube.obj"), "rb") as f:
+        cube = f.read()
+    pose = "pose { position { x: 0 y: 0 z: 0.5 } orientation { w: 1 } }"
+    setup = ('setup { frame_id: "world" pose_source: POSE_SOURCE_MOCAP points_per_part: 200 '
+             "grasp_radius_m: 0.02 contact_radius_m: 0.01 weight_by_distance: true "
+             'parts { name: "a" marker_id: 1 mesh { format: MESH_FORMAT_OBJ data: %s } } '
+             'parts { name: "b" marker_id: 2 mesh { format: MESH_FORMAT_OBJ data: %s } } '
+             'glove { marker_id: 3 finger_names: ["thumb", "index"] } }' % (text_bytes(cube), text_bytes(cube)))
+    steps = [setup]
+    for i in range(3):
+        steps.append("object_poses { timestamp_s: %g part_poses { part_name: \"a\" %s } "
+                     "part_poses { part_name: \"b\" %s } }" % (0.1 * i, pose, pose))
+        steps.append("glove_sample { timestamp_s: %g fingertips_m { x: 0 y: 0 z: 0.5 } "
+                     "fingertips_m { x: 0.01 y: 0 z: 0.5 } }" % (0.1 * i + 0.05))
+    steps.append("finish {}")
+    put("demonstration_request", "mocap_two_parts", delimited("AnalyzeDemonstrationRequest", steps))
+    w, h = 16, 12
+    image = png(w, h, 8, 0, [bytes(255 if (u + v) % 4 else 0 for u in range(w)) for v in range(h)])
+    put("demonstration_request", "markers_one_frame",
+        delimited("AnalyzeDemonstrationRequest",
+                  ['setup { camera { width_px: %d height_px: %d fx_px: 20 fy_px: 20 cx_px: 8 cy_px: 6 } '
+                   'dictionary { name: "DICT_4X4_50" } parts { name: "a" marker_id: 1 marker_side_m: 0.05 '
+                   "mesh { format: MESH_FORMAT_OBJ data: %s } } }" % (w, h, text_bytes(cube)),
+                   "frame { timestamp_s: 0 image { encoding: IMAGE_ENCODING_PNG data: %s } }" % text_bytes(image),
+                   "finish {}"]))
+
+
 if __name__ == "__main__":
     pcd()
     ply()
@@ -347,3 +434,6 @@ if __name__ == "__main__":
     rgbd()
     plan_request()
     server_config()
+    pick_job()
+    capture_request()
+    demonstration_request()

@@ -5,7 +5,9 @@
 # same build dir serves the fuzz targets in fuzz/. Without clang it falls back to GCC (no fuzzing).
 # Usage: scripts/sanitize_test.sh [extra ctest args]
 # Env: GRASPD_SANITIZE_BUILD_DIR (default build-sanitize), GRASPD_JOBS (default 2),
-#      GRASP_DATA_DIR (test data, default ../shared/data), GRASPD_SANITIZE_FUZZ=0 to skip GRASPD_FUZZ.
+#      GRASP_DATA_DIR (test data, default ../shared/data), GRASPD_SANITIZE_FUZZ=0 to skip GRASPD_FUZZ,
+#      GRASPD_SANITIZE_STEPS (default "build test"; scripts/test.sh runs "build" beside the
+#      container stage, then "test").
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -34,13 +36,21 @@ if [[ ! -f "$BUILD/CMakeCache.txt" ]] && command -v ninja >/dev/null; then
   generator=(-G Ninja)
 fi
 
-echo "[sanitize] configure $BUILD (${CXX:-cached compiler})"
-cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" "${configure_args[@]}"
-echo "[sanitize] build -j$JOBS"
-cmake --build "$BUILD" -j"$JOBS"
+STEPS="${GRASPD_SANITIZE_STEPS:-build test}"
+if [[ " $STEPS " == *" build "* ]]; then
+  echo "[sanitize] configure $BUILD (${CXX:-cached compiler})"
+  cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" "${configure_args[@]}"
+  echo "[sanitize] build -j$JOBS"
+  cmake --build "$BUILD" -j"$JOBS"
+fi
+[[ " $STEPS " == *" test "* ]] || exit 0
 
 # halt_on_error / -fno-sanitize-recover: the first report ends the process with a non-zero status.
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1"
+# alloc_dealloc_mismatch=0: Debian's PCL 1.13 is built as C++14, where PCL_MAKE_ALIGNED_OPERATOR_NEW
+# gives its classes an operator new (Eigen's aligned_malloc, i.e. malloc); graspd is C++20, where that
+# macro is empty (C++17 aligned new), so a PCL object the library allocates and an inline destructor
+# in our code deletes is "malloc vs operator delete" — both end in glibc's free (tools/sanitizers/README.md).
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:alloc_dealloc_mismatch=0"
 export LSAN_OPTIONS="suppressions=$SUPP/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$SUPP/ubsan.supp"
 export CI="${CI:-true}"
@@ -49,6 +59,8 @@ export GRASP_DATA_DIR="${GRASP_DATA_DIR:-$ROOT/../shared/data}"
 # Excluded, one reason each (tools/sanitizers/README.md):
 #   clang_format_check: reads the sources with clang-format, runs none of graspd's code; the native
 #   suite (scripts/test.sh) runs it.
-exclude='^(clang_format_check)$'
+#   memory_after_load_test: checks resident memory after a load; ASan's quarantine keeps freed
+#   memory resident on purpose, so the figure means nothing here (the native suite runs it).
+exclude='^(clang_format_check|memory_after_load_test)$'
 echo "[sanitize] ctest -j$JOBS (excluding: $exclude)"
 ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -E "$exclude" "$@"

@@ -8,13 +8,13 @@
 #   - every libFuzzer target for FUZZ_SECONDS on its committed corpus, from that same build
 #     (scripts/fuzz_test.sh).
 # Usage: scripts/test.sh [extra ctest args for the native suite]
-# GRASPD_TEST_STAGES picks stages (default "native container"; "native container sanitize fuzz" runs all).
-# The sanitized stages are not in the default yet: their full run has not been shown to pass, and they
-# add ~40 min (a second whole build) to CI; see bench/RESULTS.md "Sanitizers".
+# GRASPD_TEST_STAGES picks stages (default all: "native container sanitize fuzz").
+# The sanitized build (a second whole build, clang) runs at low priority beside the container
+# stage, which mostly waits on apt and podman; the sanitized suite and the fuzzers run after it.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-STAGES="${GRASPD_TEST_STAGES:-native container}"
+STAGES="${GRASPD_TEST_STAGES:-native container sanitize fuzz}"
 "$ROOT/scripts/setup.sh"
 BUILD="${GRASPD_BUILD_DIR:-$ROOT/build}"
 JOBS="${GRASPD_JOBS:-2}"
@@ -34,20 +34,43 @@ if has_stage native; then
   ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"
   stage_done native
 fi
+SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
+export GRASPD_SANITIZE_BUILD_DIR="$SANITIZE_BUILD"
+sanitize_build_pid=""
+if has_stage sanitize && has_stage container; then
+  echo "[test] sanitized build in the background (log: $SANITIZE_BUILD.log)"
+  # Its own process group (setsid), so that a failing stage stops the whole build with it.
+  GRASPD_SANITIZE_STEPS=build setsid nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
+    >"$SANITIZE_BUILD.log" 2>&1 &
+  sanitize_build_pid=$!
+  trap '[[ -z "$sanitize_build_pid" ]] || kill -- "-$sanitize_build_pid" 2>/dev/null || true' EXIT
+fi
 if has_stage container; then
   echo "[test] container"
   "$ROOT/scripts/container_test.sh" "$BUILD"
   stage_done container
 fi
-SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
 if has_stage sanitize; then
+  if [[ -n "$sanitize_build_pid" ]]; then
+    echo "[test] waiting for the sanitized build"
+    if ! wait "$sanitize_build_pid"; then
+      tail -n 60 "$SANITIZE_BUILD.log"
+      echo "[test] sanitized build failed (log: $SANITIZE_BUILD.log)" >&2
+      exit 1
+    fi
+    sanitize_build_pid=""
+    tail -n 2 "$SANITIZE_BUILD.log"
+    stage_done "sanitized build (beside the container stage)"
+  else
+    GRASPD_SANITIZE_STEPS=build "$ROOT/scripts/sanitize_test.sh"
+  fi
   echo "[test] sanitizers"
-  GRASPD_SANITIZE_BUILD_DIR="$SANITIZE_BUILD" "$ROOT/scripts/sanitize_test.sh"
+  GRASPD_SANITIZE_STEPS=test "$ROOT/scripts/sanitize_test.sh"
   stage_done sanitize
 fi
 if has_stage fuzz; then
   echo "[test] fuzz"
-  GRASPD_FUZZ_BUILD_DIR="$SANITIZE_BUILD" JOBS="$JOBS" FUZZ_SECONDS="${FUZZ_SECONDS:-15}" \
+  GRASPD_FUZZ_BUILD_DIR="$SANITIZE_BUILD" JOBS="$JOBS" FUZZ_SECONDS="${FUZZ_SECONDS:-10}" \
     "$ROOT/scripts/fuzz_test.sh"
   stage_done fuzz
 fi

@@ -26,6 +26,14 @@ int main(int argc, char** argv) {
   // retained amount is bounded by the peak working set of the worker pool.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  // One heap for all threads. glibc gives threads their own arenas (up to 8 per
+  // core), and malloc_trim returns only the main arena's top to the kernel: after
+  // a burst of load the other arenas kept the peak (RSS 113 → 197 MiB, issue 9).
+  // With one arena the idle trim brings RSS back to its level before the load;
+  // small allocations stay lock-free in glibc's per-thread caches
+  // (bench/RESULTS.md "Memory after load" has the throughput A/B). The standard
+  // MALLOC_ARENA_MAX environment variable still wins.
+  if (std::getenv("MALLOC_ARENA_MAX") == nullptr) mallopt(M_ARENA_MAX, 1);
 
   // Block the stop signals before any thread starts so that every thread
   // inherits the mask and only sigwait below receives them.

@@ -10,8 +10,9 @@
 namespace graspd {
 
 // An unset pose or an all-zero quaternion (proto3's defaults) is the identity
-// rotation; any other quaternion is normalized. INVALID_ARGUMENT naming
-// "<field>.position" / "<field>.orientation" for non-finite values.
+// rotation; a quaternion within 1e-3 of unit norm is normalized. INVALID_ARGUMENT
+// naming "<field>.position" / "<field>.orientation" for non-finite values or a
+// quaternion norm further from 1.
 Result<Pose> FromProtoPose(const v1::Pose& pose, const std::string& field);
 
 void ToProtoPose(const Pose& pose, v1::Pose& out);

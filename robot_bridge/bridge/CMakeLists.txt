@@ -10,7 +10,7 @@ graspd_library(graspd_bridge_cell
   PRIVATE_DEPS yaml-cpp)
 
 graspd_library(graspd_bridge_app
-  SOURCES bridge_arm.cc pick_job_runner.cc bridge_session.cc graspd_link.cc
+  SOURCES bridge_arm.cc pick_job_spec.cc pick_job_runner.cc bridge_session.cc graspd_link.cc
   PUBLIC_DEPS graspd_bridge_cell graspd_proto graspd_proto_convert graspd_core_arms
               graspd_bridge_motion graspd_bridge_grippers graspd_bridge_ur_arm gRPC::grpc++)
 

@@ -1,11 +1,10 @@
 #include "robot_bridge/bridge/pick_job_runner.h"
 
 #include <chrono>
-#include <cmath>
 #include <optional>
 
 #include "core/arms/arm_selector.h"
-#include "proto/convert/pose_conversion.h"
+#include "robot_bridge/bridge/pick_job_spec.h"
 #include "robot_bridge/motion/motion_limits.h"
 #include "robot_bridge/motion/pick_sequence.h"
 
@@ -34,40 +33,6 @@ v1::PickStage ToProtoStage(PickStage stage) {
   return v1::PICK_STAGE_FAILED;
 }
 
-// The job's grasps and place pose in core types; INVALID_ARGUMENT naming the field.
-Result<PickJobSpec> ToJobSpec(const v1::PickJob& job, const CellConfig& cell) {
-  PickJobSpec spec;
-  if (job.grasps().empty()) return InvalidArgument("job.grasps", "the job has no grasps");
-  for (int i = 0; i < job.grasps_size(); ++i) {
-    const v1::Grasp& g = job.grasps(i);
-    const std::string field = "job.grasps[" + std::to_string(i) + "]";
-    Result<Pose> X_WG = FromProtoPose(g.pose(), field + ".pose");
-    if (!X_WG.ok()) return X_WG.error();
-    if (MaybeError e = CheckPose(*X_WG, field + ".pose")) return *e;
-    if (!std::isfinite(g.opening_m()) || g.opening_m() < 0.0) {
-      return InvalidArgument(field + ".opening_m", "must be a finite width >= 0");
-    }
-    Grasp& grasp = spec.grasps_W.emplace_back();
-    grasp.X_FG = *X_WG;
-    grasp.opening_m = g.opening_m();
-    grasp.force_n = g.force_n();
-    grasp.score = g.score();
-    grasp.object_id = g.object_id();
-    grasp.planner = g.planner();
-  }
-  if (job.has_place_pose()) {
-    Result<Pose> place = FromProtoPose(job.place_pose(), "job.place_pose");
-    if (!place.ok()) return place.error();
-    if (MaybeError e = CheckPose(*place, "job.place_pose")) return *e;
-    spec.place_W = *place;
-  }
-  spec.speed_scale = job.speed_scale() == 0.0 ? cell.default_speed_scale : job.speed_scale();
-  if (MaybeError e = CheckSpeedRequest(spec.speed_scale, "job.speed_scale")) return *e;
-  spec.lift_m = job.lift_m() == 0.0 ? cell.lift_m : job.lift_m();
-  spec.pregrasp_m = cell.pregrasp_m;
-  return spec;
-}
-
 }  // namespace
 
 void RunPickJob(const v1::PickJob& job, const std::vector<BridgeArm*>& arms, const CellConfig& cell,
@@ -90,7 +55,7 @@ void RunPickJob(const v1::PickJob& job, const std::vector<BridgeArm*>& arms, con
     send(v1::PICK_STAGE_FAILED, arm, 0, nullptr, message);
   };
 
-  Result<PickJobSpec> spec = ToJobSpec(job, cell);
+  Result<PickJobSpec> spec = ToPickJobSpec(job, cell);
   if (!spec.ok()) return fail("", "refused: " + spec.error().ToString());
 
   // Arms that cannot get ready take no part; their reasons go into the failure.

@@ -2,7 +2,7 @@
 # the session joining markers, glove and analyzer, and the stream reactor.
 graspd_library(graspd_server_demonstration
   SOURCES glove_track.cc demonstration_setup.cc demonstration_session.cc
-          demonstration_response.cc demonstration_request.cc
+          demonstration_response.cc demonstration_request.cc demonstration_stream.cc
           analyze_demonstration_reactor.cc demonstration_service.cc
   PUBLIC_DEPS graspd_proto graspd_proto_convert graspd_core_demonstration graspd_core_markers
               graspd_core_mesh

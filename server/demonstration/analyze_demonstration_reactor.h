@@ -1,14 +1,13 @@
 #pragma once
 // One AnalyzeDemonstration stream on the shared strand machinery
-// (server/strand_stream_reactor.h): the set-up first, then frames, glove
-// samples and object poses, each answered with progress; `finish` (or a
-// half-close) answers with the result and ends the stream OK.
-
-#include <optional>
+// (server/strand_stream_reactor.h) around a DemonstrationStream (the protocol:
+// demonstration_stream.h): the set-up first, then frames, glove samples and
+// object poses, each answered with progress; `finish` (or a half-close)
+// answers with the result and ends the stream OK.
 
 #include "graspd/v1/demonstration_service.pb.h"
 #include "server/demonstration/demonstration_limits.h"
-#include "server/demonstration/demonstration_session.h"
+#include "server/demonstration/demonstration_stream.h"
 #include "server/strand_stream_reactor.h"
 
 namespace graspd::server {
@@ -26,10 +25,7 @@ class AnalyzeDemonstrationReactor final
   bool IsFinal(const v1::AnalyzeDemonstrationRequest& request) const override {
     return request.has_finish();
   }
-  MaybeError Emit(Result<std::vector<ProcessedFrame>> frames);
-
-  const DemonstrationLimits limits_;
-  std::optional<DemonstrationSession> session_;  // strand-only
+  DemonstrationStream stream_;  // strand-only
 };
 
 }  // namespace graspd::server

@@ -49,3 +49,11 @@ graspd_target_warnings(graspd_fault_checks)
 foreach(fault disconnect cancel slow_reader oversize deadline_storm overload)
   graspd_test(fault_${fault}_test SOURCES fault_${fault}_test.cc DEPS graspd_fault_checks)
 endforeach()
+
+# Resident memory back within 10 % of its level before a load (real graspd + graspctl bench).
+if(TARGET graspd AND TARGET graspctl)
+  add_test(NAME memory_after_load_test
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/memory_after_load_test.sh
+                   $<TARGET_FILE:graspd> $<TARGET_FILE:graspctl>)
+  set_tests_properties(memory_after_load_test PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,48 @@
+#include "robot_bridge/bridge/pick_job_spec.h"
+
+#include <cmath>
+#include <string>
+
+#include "proto/convert/pose_conversion.h"
+#include "robot_bridge/motion/motion_limits.h"
+
+namespace graspd::bridge {
+
+Result<PickJobSpec> ToPickJobSpec(const v1::PickJob& job, const CellConfig& cell) {
+  PickJobSpec spec;
+  if (job.grasps().empty()) return InvalidArgument("job.grasps", "the job has no grasps");
+  for (int i = 0; i < job.grasps_size(); ++i) {
+    const v1::Grasp& g = job.grasps(i);
+    const std::string field = "job.grasps[" + std::to_string(i) + "]";
+    Result<Pose> X_WG = FromProtoPose(g.pose(), field + ".pose");
+    if (!X_WG.ok()) return X_WG.error();
+    if (MaybeError e = CheckPose(*X_WG, field + ".pose")) return *e;
+    if (!std::isfinite(g.opening_m()) || g.opening_m() < 0.0) {
+      return InvalidArgument(field + ".opening_m", "must be a finite width >= 0");
+    }
+    Grasp& grasp = spec.grasps_W.emplace_back();
+    grasp.X_FG = *X_WG;
+    grasp.opening_m = g.opening_m();
+    grasp.force_n = g.force_n();
+    grasp.score = g.score();
+    grasp.object_id = g.object_id();
+    grasp.planner = g.planner();
+  }
+  if (job.has_place_pose()) {
+    Result<Pose> place = FromProtoPose(job.place_pose(), "job.place_pose");
+    if (!place.ok()) return place.error();
+    if (MaybeError e = CheckPose(*place, "job.place_pose")) return *e;
+    spec.place_W = *place;
+  }
+  spec.speed_scale = job.speed_scale() == 0.0 ? cell.default_speed_scale : job.speed_scale();
+  if (MaybeError e = CheckSpeedRequest(spec.speed_scale, "job.speed_scale")) return *e;
+  spec.lift_m = job.lift_m() == 0.0 ? cell.lift_m : job.lift_m();
+  // NaN fails both comparisons' negation, so it is refused here too.
+  if (!(spec.lift_m >= 0.0 && spec.lift_m <= 1.0)) {
+    return InvalidArgument("job.lift_m", "must be in [0, 1] m (0 = the cell's lift_m)");
+  }
+  spec.pregrasp_m = cell.pregrasp_m;
+  return spec;
+}
+
+}  // namespace graspd::bridge
