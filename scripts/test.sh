@@ -40,7 +40,7 @@ sanitize_build_pid=""
 if has_stage sanitize && has_stage container; then
   echo "[test] sanitized build in the background (log: $SANITIZE_BUILD.log)"
   # Its own process group (setsid), so that a failing stage stops the whole build with it.
-  GRASPD_SANITIZE_STEPS=build setsid nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
+  GRASPD_SANITIZE_STEPS=build setsid --wait nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
     >"$SANITIZE_BUILD.log" 2>&1 &
   sanitize_build_pid=$!
   trap '[[ -z "$sanitize_build_pid" ]] || kill -- "-$sanitize_build_pid" 2>/dev/null || true' EXIT
