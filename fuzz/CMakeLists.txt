@@ -45,6 +45,10 @@ graspd_fuzzer(server_config DEPS graspd_server_config)
 # Whole client streams (varint-delimited messages): ReconstructCapture, AnalyzeDemonstration.
 graspd_fuzzer(capture_request DEPS graspd_server_capture)
 graspd_fuzzer(demonstration_request DEPS graspd_server_demonstration)
+graspd_fuzzer(track_grasp DEPS graspd_server_lib)
+graspd_fuzzer(object_model DEPS graspd_server_lib)
+# A bridge's Attach stream into the robot registry.
+graspd_fuzzer(attach DEPS graspd_server_lib)
 
 # `fuzzers`: every target above (scripts/fuzz_test.sh builds this one).
 get_property(_graspd_fuzzers GLOBAL PROPERTY GRASPD_FUZZERS)

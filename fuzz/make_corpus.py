@@ -419,6 +419,56 @@ def demonstration_request():
                    "finish {}"]))
 
 
+def rgbd_text(w=16, h=12):
+    """An RgbdFrame in text format: a tabletop-like u16 depth (a box on a plane) and RGB8 colour."""
+    depth = b"".join(struct.pack("<H", 600 if 5 <= u < 11 and 4 <= v < 9 else 700)
+                     for v in range(h) for u in range(w))
+    color = bytes((u * 15, v * 20, 90)[c] for v in range(h) for u in range(w) for c in range(3))
+    image = lambda enc, data, extra="": ('{ frame_id: "camera" width_px: %d height_px: %d encoding: %s '
+                                         "data: %s %s }" % (w, h, enc, text_bytes(data), extra))
+    return ("depth %s color %s intrinsics { width_px: %d height_px: %d fx_px: 20 fy_px: 20 cx_px: 8 "
+            "cy_px: 6 }" % (image("IMAGE_ENCODING_DEPTH_U16", depth, "depth_scale_m: 0.001"),
+                            image("IMAGE_ENCODING_RGB8", color), w, h))
+
+
+def session_streams():
+    pose = "camera_pose { position { x: 0 y: 0 z: 0 } orientation { w: 1 } }"
+    box = "target { image_box { x_px: 4 y_px: 3 width_px: 8 height_px: 7 } }"
+    gripper = 'gripper { name: "parallel" max_opening_m: 0.08 min_opening_m: 0.0 }'
+    put("track_grasp", "box_two_frames",
+        delimited("TrackGraspRequest", ["setup { %s %s world_frame_id: \"world\" }" % (box, gripper)] +
+                  ["frame { rgbd { %s } %s time_s: %g }" % (rgbd_text(), pose, t) for t in (0.0, 0.1)]))
+    put("track_grasp", "class_target",
+        delimited("TrackGraspRequest", ['setup { target { class_name: "cup" } }']))
+    put("object_model", "box_rgbd_views",
+        delimited("BuildObjectModelRequest", ["setup { %s %s max_grasps: 3 }" % (box, gripper)] +
+                  ["view { rgbd { %s } %s }" % (rgbd_text(), pose)] * 2))
+    pts = b"".join(struct.pack("<fff", *p) for p in points(20))
+    fields = "".join('fields { name: "%s" offset_bytes: %d type: POINT_FIELD_TYPE_FLOAT32 count: 1 } '
+                     % (n, 4 * i) for i, n in enumerate("xyz"))
+    put("object_model", "object_id_cloud_view",
+        delimited("BuildObjectModelRequest",
+                  ["setup { target { object_id: 1 } }",
+                   'view { cloud { frame_id: "camera" width: 20 height: 1 %s point_step_bytes: 12 '
+                   "row_step_bytes: 240 data: %s } %s }" % (fields, text_bytes(pts), pose)]))
+
+
+def attach():
+    arm = ('arms { name: "left" model: "ur5" base_pose { position { x: 0 y: 0 z: 0 } orientation { w: 1 } } '
+           'controller_address: "127.0.0.1" gripper { type: "onrobot_rg6" min_width_m: 0 max_width_m: 0.16 '
+           "min_force_n: 25 max_force_n: 120 tcp_offset_m: 0.2 } workspace { frame_id: \"cell\" "
+           "min_m { x: -1 y: -1 z: 0 } max_m { x: 1 y: 1 z: 1 } } }")
+    put("attach", "announce_state_progress",
+        delimited("AttachRequest",
+                  ['announce { robot_name: "cell" frame_id: "cell" table_height_m: 0 %s }' % arm,
+                   'arm_state { arm: "left" status: ARM_STATUS_READY joint_positions_rad: [0, -1.57, 1.57, '
+                   "-1.57, -1.57, 0] gripper_width_m: 0.1 }",
+                   "heartbeat {}",
+                   'progress { job_id: "cell-1" stage: PICK_STAGE_ACCEPTED arm: "left" }',
+                   'progress { job_id: "cell-1" stage: PICK_STAGE_LIFTED arm: "left" grip_detected: true }']))
+    put("attach", "no_arms", delimited("AttachRequest", ['announce { robot_name: "cell" }']))
+
+
 if __name__ == "__main__":
     pcd()
     ply()
@@ -437,3 +487,5 @@ if __name__ == "__main__":
     pick_job()
     capture_request()
     demonstration_request()
+    session_streams()
+    attach()

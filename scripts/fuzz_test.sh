@@ -75,9 +75,11 @@ for name in "${targets[@]}"; do
   "$binary" -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$ARTIFACTS/$name-" "${dict[@]}" "$corpus" \
     >"$log" 2>&1 || status=$?
-  executions="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
-  per_second="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
-  coverage="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
+  # A crash while loading the corpus leaves no stats lines: these may find nothing (|| true, or
+  # pipefail would end the script before it names the failing target).
+  executions="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1 || true)"
+  per_second="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1 || true)"
+  coverage="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2 || true)"
   if [[ $status -ne 0 ]]; then
     crash="$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)"
     echo "[fuzz] FAIL $name (exit $status) after ${executions:-?} executions; input: ${crash:-none saved}"

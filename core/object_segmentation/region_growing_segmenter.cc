@@ -35,6 +35,15 @@ ObjectSegment SegmentRegionGrowing(const MethodInput& input, const SegmentationC
     }
   }
 
+  // PCL 1.13's RegionGrowing reads its first seed without checking that any
+  // point is left: with no point that has a normal it dereferences an empty
+  // vector (found by fuzz/object_model_fuzzer: a sparse view, no neighbours
+  // within normal_radius_m).
+  if (with_normal->size() < std::max<std::size_t>(min_points, 1)) {
+    out.reason = "no region: " + std::to_string(with_normal->size()) +
+                 " points with a surface normal, fewer than " + std::to_string(min_points);
+    return out;
+  }
   pcl::RegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
   growing.setInputCloud(ToPclCloud(input.points));
   growing.setIndices(with_normal);

@@ -82,5 +82,19 @@ TEST(RegionGrowingSegmenter, TooFewPointsIsNoRegionWithAReason) {
   EXPECT_NE(segment->reason.find("no region"), std::string::npos) << segment->reason;
 }
 
+// Regression (fuzz/object_model_fuzzer): points too far apart for any normal
+// (no neighbour within normal_radius_m) made PCL's RegionGrowing read an
+// empty seed list and crash.
+TEST(RegionGrowingSegmenter, PointsWithoutNormalsAreNoRegionNotACrash) {
+  NoisyPoints scene(74);
+  for (int i = 0; i < 60; ++i) scene.Add({0.1 * (i % 8), 0.1 * (i / 8), 0.5});
+  SegmentationContext context;
+  const auto segment =
+      SegmentObject(scene.Cloud(), SegmentationMethod::kRegionGrowing, context, NoVoxelGrid());
+  ASSERT_TRUE(segment.ok()) << segment.error().ToString();
+  EXPECT_TRUE(segment->points.empty());
+  EXPECT_NE(segment->reason.find("with a surface normal"), std::string::npos) << segment->reason;
+}
+
 }  // namespace
 }  // namespace graspd
