@@ -11,6 +11,9 @@
 #   FUZZ_SECONDS           seconds per target (default 15)
 #   FUZZ_TARGETS           space-separated subset ("pcd rtde"); default every target built
 #   FUZZ_ARTIFACTS         where crash inputs go (default <build>/fuzz-artifacts)
+#   FUZZ_SEED              libFuzzer's -seed (default 1: the same inputs in the same order on every
+#                          run, so a CI run explores a prefix of what a longer run here did and does
+#                          not fail by chance; 0 = a random seed, for exploring)
 #   JOBS                   build parallelism (default nproc)
 set -euo pipefail
 
@@ -72,7 +75,7 @@ for name in "${targets[@]}"; do
   [[ -f "$ROOT/fuzz/dict/$name.dict" ]] && dict=(-dict="$ROOT/fuzz/dict/$name.dict")
   log="$WORK/$name.log"
   status=0
-  "$binary" -max_total_time="$SECONDS_PER_TARGET" -rss_limit_mb=2048 -timeout=10 \
+  "$binary" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-1}" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$ARTIFACTS/$name-" "${dict[@]}" "$corpus" \
     >"$log" 2>&1 || status=$?
   # A crash while loading the corpus leaves no stats lines: these may find nothing (|| true, or

@@ -59,7 +59,13 @@ MaybeError ReadScalar(const YAML::Node& node, const std::string& key, ConfigFiel
 MaybeError Apply(const YAML::Node& map, const std::string& prefix,
                  const std::map<std::string, const ConfigField*>& fields, ServerConfig& config) {
   for (const auto& entry : map) {
-    const std::string key = prefix + entry.first.as<std::string>();
+    // A complex key ("? [a, b]: 1") is a mapping or sequence, not a name: as<std::string>()
+    // would throw (found by fuzz/server_config_fuzzer).
+    if (!entry.first.IsScalar()) {
+      return InvalidArgument(prefix.empty() ? "config" : prefix.substr(0, prefix.size() - 1),
+                             "every key must be a plain name");
+    }
+    const std::string key = prefix + entry.first.Scalar();
     if (auto it = fields.find(key); it != fields.end()) {
       if (auto e = ReadScalar(entry.second, key, it->second->ref(config))) return e;
       continue;

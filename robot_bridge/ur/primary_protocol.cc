@@ -228,6 +228,9 @@ Result<std::optional<PrimaryVersion>> DecodeVersionMessage(std::span<const std::
   r.U64();  // timestamp
   r.U8();   // source
   if (r.U8() != kRobotMessageVersion) return std::optional<PrimaryVersion>();
+  // The header check above covers timestamp, source and type, not the name's length byte
+  // (a 10-byte version message read past its end: found by fuzz/primary_fuzzer).
+  if (r.left() < 1) return InvalidArgument("version_message.project_name", "missing");
   PrimaryVersion v;
   const std::size_t name_length = r.U8();
   if (r.left() < name_length + 10) {

@@ -86,6 +86,16 @@ TEST(ServerConfigTest, UnknownKeyIsAnErrorNamingTheKey) {
   EXPECT_NE(top.error().ToString().find("'queue_capacty'"), std::string::npos);
 }
 
+// Regression (fuzz/server_config_fuzzer): a YAML complex key threw out of the parser.
+TEST(ServerConfigTest, ComplexKeyIsAnErrorNotACrash) {
+  for (const char* text : {"? [a, b]\n: 1\n", "limits:\n  ? {x: 1}\n  : 2\n"}) {
+    Result<ServerConfig> c = ParseServerConfigYaml(text);
+    ASSERT_FALSE(c.ok()) << text;
+    EXPECT_EQ(c.error().code, ErrorCode::kInvalidArgument);
+    EXPECT_NE(c.error().message.find("plain name"), std::string::npos) << c.error().ToString();
+  }
+}
+
 TEST(ServerConfigTest, WrongTypesNameTheKey) {
   Result<ServerConfig> c = ParseServerConfigYaml("queue_capacity: lots\n");
   ASSERT_FALSE(c.ok());

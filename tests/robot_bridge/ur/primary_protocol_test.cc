@@ -95,6 +95,25 @@ TEST(PrimaryProtocol, VersionRoundTrips) {
   EXPECT_EQ((*decoded)->build_date, "22-03-2022");
 }
 
+// Regression (fuzz/primary_fuzzer): a version message cut after its 10-byte
+// header read the project name's length byte past the end of the body.
+TEST(PrimaryProtocol, VersionMessageCutAtAnyLengthIsACleanError) {
+  PrimaryVersion v;
+  v.project_name = "URControl";
+  v.build_date = "22-03-2022";
+  const auto bytes = EncodeVersionMessage(v, 42);
+  const auto body = std::span<const std::uint8_t>(bytes).subspan(5);
+  for (std::size_t n = 0; n < body.size(); ++n) {
+    // Copied so that AddressSanitizer sees the end of each cut.
+    const std::vector<std::uint8_t> cut(body.begin(),
+                                        body.begin() + static_cast<std::ptrdiff_t>(n));
+    auto decoded = DecodeVersionMessage(cut);
+    if (n < 10 + 1 + v.project_name.size() + 10) {
+      EXPECT_FALSE(decoded.ok()) << n;
+    }
+  }
+}
+
 TEST(PrimaryProtocol, MalformedPackageLengthIsACleanError) {
   for (std::uint32_t length : {0u, 4u, 0x7fffffffu}) {
     PrimaryStreamParser parser;
