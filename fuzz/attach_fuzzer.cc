@@ -7,6 +7,7 @@
 // its job's listener hears at most one terminal progress; Detach empties it.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "core/common/check.h"

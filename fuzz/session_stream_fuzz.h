@@ -18,9 +18,8 @@
 
 namespace graspd::fuzz {
 
-// Request: the stream's request message with has_setup() / setup() / has_frame-like parts.
-// create(setup, config, models) → Result<Session>; add(session, request) → Result<...> or
-// nothing to do for a request without a frame.
+// Request: the stream's request message (has_setup() / setup()). create(setup, config, models)
+// → Result<Session>; add(session, request) → a Result for every later message.
 template <typename Request, typename Create, typename Add>
 int FuzzSessionStream(const std::uint8_t* data, std::size_t size, Create create, Add add) {
   static const server::ServerConfig config;

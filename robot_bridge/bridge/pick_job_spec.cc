@@ -37,7 +37,7 @@ Result<PickJobSpec> ToPickJobSpec(const v1::PickJob& job, const CellConfig& cell
   spec.speed_scale = job.speed_scale() == 0.0 ? cell.default_speed_scale : job.speed_scale();
   if (MaybeError e = CheckSpeedRequest(spec.speed_scale, "job.speed_scale")) return *e;
   spec.lift_m = job.lift_m() == 0.0 ? cell.lift_m : job.lift_m();
-  // NaN fails both comparisons' negation, so it is refused here too.
+  // Written as a negated range so that NaN is refused too.
   if (!(spec.lift_m >= 0.0 && spec.lift_m <= 1.0)) {
     return InvalidArgument("job.lift_m", "must be in [0, 1] m (0 = the cell's lift_m)");
   }
