@@ -18,6 +18,7 @@ option(GRASPD_WERROR "Treat warnings in graspd's own code as errors" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GraspdWarnings)
 include(GraspdSanitizers)
+include(GraspdLinker)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -9,5 +9,8 @@ function(graspd_test name)
   target_link_libraries(${name} PRIVATE graspd_test_support ${ARG_DEPS} GTest::gtest GTest::gmock
                         GTest::gtest_main)
   graspd_target_warnings(${name})
+  # The precompiled header of graspd_test_support (tests/CMakeLists.txt), which is -fPIC.
+  target_compile_options(${name} PRIVATE ${CMAKE_CXX_COMPILE_OPTIONS_PIC})
+  target_precompile_headers(${name} REUSE_FROM graspd_test_support)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()

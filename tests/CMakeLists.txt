@@ -5,6 +5,20 @@ target_include_directories(graspd_test_support PUBLIC ${GRASPD_ROOT})
 target_compile_definitions(graspd_test_support PUBLIC GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
 target_link_libraries(graspd_test_support PUBLIC GTest::gtest)
 graspd_target_warnings(graspd_test_support)
+# Every test executable (graspd_test) reuses this target's precompiled header: gtest, gmock, Eigen and
+# the standard headers the tests share cost ~3 s of a test file's ~7 s compile, over ~170 test files
+# in each of the two CI builds (bench/RESULTS.md "Build time"). Only header-only, macro-free
+# libraries belong here: a test's own -D flags (PCL's, GRASPD_BINARY) must not change what the header
+# means, and clang refuses a PCH whose macros differ from the command line's.
+# GCC rejects a PCH made with other code-generation flags or predefined macros, so every test is
+# compiled like this target: -pthread (gRPC's targets add it; it defines _REENTRANT) and -fPIC
+# (PCL's targets add it to whatever links them; graspd_test adds it to the rest).
+target_compile_options(graspd_test_support PUBLIC -pthread)
+target_link_libraries(graspd_test_support PUBLIC GTest::gmock Eigen3::Eigen)
+target_precompile_headers(graspd_test_support PRIVATE
+  <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry>
+  <algorithm> <atomic> <chrono> <cmath> <cstdint> <cstring> <filesystem> <fstream> <functional>
+  <limits> <map> <memory> <mutex> <optional> <random> <set> <sstream> <string> <thread> <vector>)
 
 # Real clouds read with graspd's reader; PCL for oracle tests (PCL by components).
 add_library(graspd_test_clouds STATIC support/real_clouds.cc)

@@ -10,30 +10,50 @@
 namespace graspd {
 namespace {
 
-// Brute-force reference: every finite point's k nearest other finite points.
-std::vector<std::uint32_t> BruteForceKept(const std::vector<Eigen::Vector3f>& pts, int k,
-                                          double eps) {
+// Brute-force reference: for every finite point, the distances to its `k_max` nearest other finite
+// points, ascending. Computed once per cloud so that several (k, eps) pairs share the O(n^2) pass.
+struct BruteForceNeighbours {
   std::vector<std::uint32_t> finite;
+  std::vector<std::vector<double>> nearest_m;  // nearest_m[n]: for finite[n]
+};
+
+BruteForceNeighbours FindBruteForceNeighbours(const std::vector<Eigen::Vector3f>& pts, int k_max) {
+  BruteForceNeighbours out;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (pts[i].allFinite()) finite.push_back(static_cast<std::uint32_t>(i));
+    if (pts[i].allFinite()) out.finite.push_back(static_cast<std::uint32_t>(i));
   }
-  std::vector<std::uint32_t> kept;
-  if (finite.size() < 2) return kept;
-  const std::size_t kk = std::min<std::size_t>(k, finite.size() - 1);
+  if (out.finite.size() < 2) return out;
+  const std::size_t kk = std::min<std::size_t>(k_max, out.finite.size() - 1);
   std::vector<double> d2;
-  for (std::uint32_t i : finite) {
+  for (std::uint32_t i : out.finite) {
     d2.clear();
-    for (std::uint32_t j : finite) {
+    for (std::uint32_t j : out.finite) {
       if (i == j) continue;
       const Eigen::Vector3d d = pts[i].cast<double>() - pts[j].cast<double>();
       d2.push_back(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
     }
     std::partial_sort(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(kk), d2.end());
+    std::vector<double>& nearest = out.nearest_m.emplace_back(kk);
+    for (std::size_t n = 0; n < kk; ++n) nearest[n] = std::sqrt(d2[n]);
+  }
+  return out;
+}
+
+// The points whose k nearest neighbours lie within `eps` on average.
+std::vector<std::uint32_t> BruteForceKept(const BruteForceNeighbours& nb, int k, double eps) {
+  std::vector<std::uint32_t> kept;
+  for (std::size_t n = 0; n < nb.nearest_m.size(); ++n) {
+    const std::size_t kk = std::min<std::size_t>(k, nb.nearest_m[n].size());
     double sum = 0;
-    for (std::size_t n = 0; n < kk; ++n) sum += std::sqrt(d2[n]);
-    if (sum <= eps * static_cast<double>(kk)) kept.push_back(i);
+    for (std::size_t m = 0; m < kk; ++m) sum += nb.nearest_m[n][m];
+    if (sum <= eps * static_cast<double>(kk)) kept.push_back(nb.finite[n]);
   }
   return kept;
+}
+
+std::vector<std::uint32_t> BruteForceKept(const std::vector<Eigen::Vector3f>& pts, int k,
+                                          double eps) {
+  return BruteForceKept(FindBruteForceNeighbours(pts, k), k, eps);
 }
 
 // Clusters of dense points, uniform noise around them, exact duplicates and NaNs.
@@ -60,6 +80,7 @@ std::vector<Eigen::Vector3f> MixedCloud(unsigned seed, int clusters, int per_clu
 TEST(KnnOutlierFilterTest, MatchesBruteForceOnMixedClouds) {
   for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
     const std::vector<Eigen::Vector3f> pts = MixedCloud(seed, 6, 300, 400);
+    const BruteForceNeighbours reference = FindBruteForceNeighbours(pts, 10);
     for (double eps : {0.002, 0.005, 0.02}) {
       for (int k : {1, 4, 10}) {
         KnnOutlierOptions o;
@@ -67,7 +88,7 @@ TEST(KnnOutlierFilterTest, MatchesBruteForceOnMixedClouds) {
         o.epsilon_m = eps;
         Result<KnnOutlierResult> r = RemoveKnnOutliers(pts, o);
         ASSERT_TRUE(r.ok());
-        EXPECT_EQ(r->kept, BruteForceKept(pts, k, eps))
+        EXPECT_EQ(r->kept, BruteForceKept(reference, k, eps))
             << "seed " << seed << " eps " << eps << " k " << k;
         EXPECT_EQ(r->finite_points, pts.size() - 1);
         EXPECT_EQ(r->removed + r->kept.size(), r->finite_points);
@@ -78,13 +99,15 @@ TEST(KnnOutlierFilterTest, MatchesBruteForceOnMixedClouds) {
 
 TEST(KnnOutlierFilterTest, MatchesBruteForceWithOtherCellSizesAndOneThread) {
   const std::vector<Eigen::Vector3f> pts = MixedCloud(11, 4, 400, 300);
+  const KnnOutlierOptions defaults;
+  const std::vector<std::uint32_t> expected = BruteForceKept(pts, defaults.k, defaults.epsilon_m);
   for (double cell : {0.001, 0.003, 0.05}) {
     KnnOutlierOptions o;
     o.cell_m = cell;
     o.threads = 1;
     Result<KnnOutlierResult> r = RemoveKnnOutliers(pts, o);
     ASSERT_TRUE(r.ok());
-    EXPECT_EQ(r->kept, BruteForceKept(pts, o.k, o.epsilon_m)) << "cell " << cell;
+    EXPECT_EQ(r->kept, expected) << "cell " << cell;
   }
 }
 

@@ -17,12 +17,17 @@ inline constexpr char kOperatorToken[] = "operator-token-0123456789";
 inline constexpr char kBridgeToken[] = "bridge-token-0123456789";
 
 inline std::string WriteTokenFile(const graspd::testing::TestCertificates& certs) {
-  return certs.WriteFile(
-      "tokens.yaml", std::string("tokens:\n") + "  - {name: planner-1, token: \"" + kPlannerToken +
-                         "\", roles: [planner]}\n" + "  - {name: operator-1, token: \"" +
-                         kOperatorToken + "\", roles: [operator]}\n" +
-                         "  - {name: cell-1-bridge, token: \"" + kBridgeToken +
-                         "\", roles: [bridge]}\n");
+  // Appended, not a chain of operator+: GCC 12 at -O3 -fPIC reports a false -Warray-bounds in the
+  // inlined string moves of such a chain (GCC bug 105329).
+  std::string yaml = "tokens:\n";
+  const auto add = [&yaml](const char* name, const char* token, const char* role) {
+    yaml.append("  - {name: ").append(name).append(", token: \"").append(token);
+    yaml.append("\", roles: [").append(role).append("]}\n");
+  };
+  add("planner-1", kPlannerToken, "planner");
+  add("operator-1", kOperatorToken, "operator");
+  add("cell-1-bridge", kBridgeToken, "bridge");
+  return certs.WriteFile("tokens.yaml", yaml);
 }
 
 // TLS towards the test server: the test CA as roots, optionally a client pair.
