@@ -9,8 +9,9 @@
 #     (scripts/fuzz_test.sh).
 # Usage: scripts/test.sh [extra ctest args for the native suite]
 # GRASPD_TEST_STAGES picks stages (default all: "native container sanitize fuzz").
-# The sanitized build (a second whole build, clang) runs at low priority beside the container
-# stage, which mostly waits on apt and podman; the sanitized suite and the fuzzers run after it.
+# The sanitized build (a second whole build, clang) runs at low priority (nice 15) beside the native
+# suite and the container stage, which leave cores idle while they wait on sockets, sleeps, apt and
+# podman; the sanitized suite and the fuzzers run after it.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -27,23 +28,23 @@ if has_stage native || has_stage container; then
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$BUILD" -j"$JOBS"
 fi
-if has_stage native; then
-  echo "[test] buf lint proto/"
-  "$ROOT/.tools/node_modules/.bin/buf" lint "$ROOT/proto"
-  echo "[test] ctest"
-  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"
-  stage_done native
-fi
 SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
 export GRASPD_SANITIZE_BUILD_DIR="$SANITIZE_BUILD"
 sanitize_build_pid=""
-if has_stage sanitize && has_stage container; then
+if has_stage sanitize && { has_stage native || has_stage container; }; then
   echo "[test] sanitized build in the background (log: $SANITIZE_BUILD.log)"
   # Its own process group (setsid), so that a failing stage stops the whole build with it.
   GRASPD_SANITIZE_STEPS=build setsid --wait nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
     >"$SANITIZE_BUILD.log" 2>&1 &
   sanitize_build_pid=$!
   trap '[[ -z "$sanitize_build_pid" ]] || kill -- "-$sanitize_build_pid" 2>/dev/null || true' EXIT
+fi
+if has_stage native; then
+  echo "[test] buf lint proto/"
+  "$ROOT/.tools/node_modules/.bin/buf" lint "$ROOT/proto"
+  echo "[test] ctest"
+  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"
+  stage_done native
 fi
 if has_stage container; then
   echo "[test] container"
@@ -60,7 +61,7 @@ if has_stage sanitize; then
     fi
     sanitize_build_pid=""
     tail -n 2 "$SANITIZE_BUILD.log"
-    stage_done "sanitized build (beside the container stage)"
+    stage_done "sanitized build (beside the native tests and the container stage)"
   else
     GRASPD_SANITIZE_STEPS=build "$ROOT/scripts/sanitize_test.sh"
   fi
