@@ -14,8 +14,11 @@ cd "$ROOT"
 
 bash scripts/setup.sh
 BUILD="${GRASPD_BUILD_DIR:-build}"
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
-make -C "$BUILD" -j2 graspd graspctl
+generator=()
+# Ninja for a new build dir (scripts/test.sh does the same); an existing one keeps its generator.
+[[ -f "$BUILD/CMakeCache.txt" ]] || generator=(-G Ninja)
+cmake -S . -B "$BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$BUILD" -j2 --target graspd graspctl
 
 GRASPD="$BUILD/server/graspd"
 GRASPCTL="$BUILD/client/graspctl"

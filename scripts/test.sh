@@ -9,9 +9,9 @@
 #     (scripts/fuzz_test.sh).
 # Usage: scripts/test.sh [extra ctest args for the native suite]
 # GRASPD_TEST_STAGES picks stages (default all: "native container sanitize fuzz").
-# The sanitized build (a second whole build, clang) runs at low priority (nice 15) beside the native
-# suite and the container stage, which leave cores idle while they wait on sockets, sleeps, apt and
-# podman; the sanitized suite and the fuzzers run after it.
+# The sanitized build (a second whole build, clang) runs at low priority (nice 15) beside the container
+# stage, which mostly waits on apt and podman; the sanitized suite and the fuzzers run after it. (Not
+# beside the native suite: that doubled the suite's 220 s and saved the build about as much.)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -25,19 +25,13 @@ stage_done() { echo "[test] $1 passed in $((SECONDS - stage_start)) s"; stage_st
 has_stage() { [[ " $STAGES " == *" $1 "* ]]; }
 
 if has_stage native || has_stage container; then
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release
+  # Ninja for a new build dir: it keeps both cores busy across targets where make's per-directory
+  # order idles one (native build from scratch on 2 cores: make 23.2 min; Ninja 21.8 min, and that
+  # before the test PCH; bench/RESULTS.md "Build time").
+  generator=()
+  [[ -f "$BUILD/CMakeCache.txt" ]] || generator=(-G Ninja)
+  cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$BUILD" -j"$JOBS"
-fi
-SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
-export GRASPD_SANITIZE_BUILD_DIR="$SANITIZE_BUILD"
-sanitize_build_pid=""
-if has_stage sanitize && { has_stage native || has_stage container; }; then
-  echo "[test] sanitized build in the background (log: $SANITIZE_BUILD.log)"
-  # Its own process group (setsid), so that a failing stage stops the whole build with it.
-  GRASPD_SANITIZE_STEPS=build setsid --wait nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
-    >"$SANITIZE_BUILD.log" 2>&1 &
-  sanitize_build_pid=$!
-  trap '[[ -z "$sanitize_build_pid" ]] || kill -- "-$sanitize_build_pid" 2>/dev/null || true' EXIT
 fi
 if has_stage native; then
   echo "[test] buf lint proto/"
@@ -45,6 +39,17 @@ if has_stage native; then
   echo "[test] ctest"
   ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"
   stage_done native
+fi
+SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
+export GRASPD_SANITIZE_BUILD_DIR="$SANITIZE_BUILD"
+sanitize_build_pid=""
+if has_stage sanitize && has_stage container; then
+  echo "[test] sanitized build in the background (log: $SANITIZE_BUILD.log)"
+  # Its own process group (setsid), so that a failing stage stops the whole build with it.
+  GRASPD_SANITIZE_STEPS=build setsid --wait nice -n 15 "$ROOT/scripts/sanitize_test.sh" \
+    >"$SANITIZE_BUILD.log" 2>&1 &
+  sanitize_build_pid=$!
+  trap '[[ -z "$sanitize_build_pid" ]] || kill -- "-$sanitize_build_pid" 2>/dev/null || true' EXIT
 fi
 if has_stage container; then
   echo "[test] container"
@@ -61,9 +66,16 @@ if has_stage sanitize; then
     fi
     sanitize_build_pid=""
     tail -n 2 "$SANITIZE_BUILD.log"
-    stage_done "sanitized build (beside the native tests and the container stage)"
+    stage_done "sanitized build (beside the container stage)"
   else
     GRASPD_SANITIZE_STEPS=build "$ROOT/scripts/sanitize_test.sh"
+  fi
+  # CTest starts the costliest tests first when it has their past times; the native suite's, just
+  # measured, rank the same tests well enough that the two cores do not idle behind a late long one.
+  native_costs="$BUILD/Testing/Temporary/CTestCostData.txt"
+  if [[ -f "$native_costs" && ! -f "$SANITIZE_BUILD/Testing/Temporary/CTestCostData.txt" ]]; then
+    mkdir -p "$SANITIZE_BUILD/Testing/Temporary"
+    cp "$native_costs" "$SANITIZE_BUILD/Testing/Temporary/"
   fi
   echo "[test] sanitizers"
   GRASPD_SANITIZE_STEPS=test "$ROOT/scripts/sanitize_test.sh"

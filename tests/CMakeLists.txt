@@ -6,13 +6,13 @@ target_compile_definitions(graspd_test_support PUBLIC GRASPD_SOURCE_DIR="${GRASP
 target_link_libraries(graspd_test_support PUBLIC GTest::gtest)
 graspd_target_warnings(graspd_test_support)
 # Every test executable (graspd_test) reuses this target's precompiled header: gtest, gmock, Eigen and
-# the standard headers the tests share cost ~3 s of a test file's ~7 s compile, over ~170 test files
+# the standard headers the tests share cost 2-3 s of a test file's ~7 s compile, over ~170 test files
 # in each of the two CI builds (bench/RESULTS.md "Build time"). Only header-only, macro-free
 # libraries belong here: a test's own -D flags (PCL's, GRASPD_BINARY) must not change what the header
 # means, and clang refuses a PCH whose macros differ from the command line's.
 # GCC rejects a PCH made with other code-generation flags or predefined macros, so every test is
 # compiled like this target: -pthread (gRPC's targets add it; it defines _REENTRANT) and -fPIC
-# (PCL's targets add it to whatever links them; graspd_test adds it to the rest).
+# (PCL's imported targets add it to whatever links them; graspd_test adds it to the rest).
 target_compile_options(graspd_test_support PUBLIC -pthread)
 target_link_libraries(graspd_test_support PUBLIC GTest::gmock Eigen3::Eigen)
 target_precompile_headers(graspd_test_support PRIVATE
