@@ -58,42 +58,58 @@ trap 'rm -rf "$WORK"' EXIT
 export TMPDIR="$WORK"
 mkdir -p "$ARTIFACTS"
 
-failed=()
-printf '[fuzz] %d targets, %s s each\n' "${#targets[@]}" "$SECONDS_PER_TARGET"
-for name in "${targets[@]}"; do
-  binary="$BUILD/fuzz/${name}_fuzzer"
+# fuzz_one NAME: runs one target on a copy of its corpus; writes its report line(s) to
+# $WORK/NAME.report and its exit status to $WORK/NAME.status.
+fuzz_one() {
+  local name="$1" binary="$BUILD/fuzz/${1}_fuzzer" report="$WORK/$1.report"
   if [[ ! -x "$binary" ]]; then
-    echo "[fuzz] $name: no binary $binary" >&2
-    failed+=("$name")
-    continue
+    echo "[fuzz] $name: no binary $binary" >"$report"
+    echo 1 >"$WORK/$name.status"
+    return
   fi
   # A copy: the run adds the inputs it finds, the committed corpus stays as it is.
-  corpus="$WORK/corpus-$name"
+  local corpus="$WORK/corpus-$name"
   mkdir -p "$corpus"
   cp -r "$ROOT/fuzz/corpus/$name/." "$corpus/" 2>/dev/null || true
-  dict=()
+  local dict=()
   [[ -f "$ROOT/fuzz/dict/$name.dict" ]] && dict=(-dict="$ROOT/fuzz/dict/$name.dict")
-  log="$WORK/$name.log"
-  status=0
+  local log="$WORK/$name.log" status=0
   "$binary" -max_total_time="$SECONDS_PER_TARGET" -seed="${FUZZ_SEED:-1}" -rss_limit_mb=2048 -timeout=10 \
     -print_final_stats=1 -artifact_prefix="$ARTIFACTS/$name-" "${dict[@]}" "$corpus" \
     >"$log" 2>&1 || status=$?
   # A crash while loading the corpus leaves no stats lines: these may find nothing (|| true, or
   # pipefail would end the script before it names the failing target).
+  local executions per_second coverage
   executions="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1 || true)"
   per_second="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1 || true)"
   coverage="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2 || true)"
   if [[ $status -ne 0 ]]; then
+    local crash
     crash="$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -1)"
-    echo "[fuzz] FAIL $name (exit $status) after ${executions:-?} executions; input: ${crash:-none saved}"
-    grep -E 'ERROR: |SUMMARY: |runtime error|GRASPD_CHECK|Check failed' "$log" | head -5 || true
+    {
+      echo "[fuzz] FAIL $name (exit $status) after ${executions:-?} executions; input: ${crash:-none saved}"
+      grep -E 'ERROR: |SUMMARY: |runtime error|GRASPD_CHECK|Check failed' "$log" | head -5 || true
+      echo "[fuzz]   log: $ARTIFACTS/$name.log"
+    } >"$report"
     cp "$log" "$ARTIFACTS/$name.log"
-    echo "[fuzz]   log: $ARTIFACTS/$name.log"
-    failed+=("$name")
   else
     printf '[fuzz] ok   %-18s %10s executions %8s exec/s  coverage %s\n' "$name" \
-      "${executions:-?}" "${per_second:-?}" "${coverage:-?}"
+      "${executions:-?}" "${per_second:-?}" "${coverage:-?}" >"$report"
   fi
+  echo "$status" >"$WORK/$name.status"
+}
+
+# JOBS targets at a time (each libFuzzer process uses one core), reported in the targets' order.
+printf '[fuzz] %d targets, %s s each, %d at a time\n' "${#targets[@]}" "$SECONDS_PER_TARGET" "$JOBS"
+for name in "${targets[@]}"; do
+  while (($(jobs -rp | wc -l) >= JOBS)); do wait -n || true; done
+  fuzz_one "$name" &
+done
+wait
+failed=()
+for name in "${targets[@]}"; do
+  cat "$WORK/$name.report"
+  [[ "$(cat "$WORK/$name.status" 2>/dev/null)" == 0 ]] || failed+=("$name")
 done
 
 if [[ ${#failed[@]} -gt 0 ]]; then
