@@ -14,7 +14,7 @@
 #   FUZZ_SEED              libFuzzer's -seed (default 1: the same inputs in the same order on every
 #                          run, so a CI run explores a prefix of what a longer run here did and does
 #                          not fail by chance; 0 = a random seed, for exploring)
-#   JOBS                   build parallelism (default nproc)
+#   JOBS                   build parallelism and fuzz targets run at once (default nproc)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
