@@ -26,8 +26,8 @@ has_stage() { [[ " $STAGES " == *" $1 "* ]]; }
 
 if has_stage native || has_stage container; then
   # Ninja for a new build dir: it keeps both cores busy across targets where make's per-directory
-  # order idles one (native build from scratch on 2 cores: make 23.2 min; Ninja 21.8 min, and that
-  # before the test PCH; bench/RESULTS.md "Build time").
+  # order idles one (native build of the same tree from scratch on 2 cores: make 23.2 min, Ninja
+  # 20.6 min; bench/RESULTS.md "Whole .ci/run from a clean clone").
   generator=()
   [[ -f "$BUILD/CMakeCache.txt" ]] || generator=(-G Ninja)
   cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release

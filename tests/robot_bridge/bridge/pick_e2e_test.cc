@@ -132,11 +132,7 @@ TEST(PickEndToEndTest, PickMovesTheArmThroughGraspAndLiftAndThePlaceIsReached) {
   EXPECT_LT(ClosestToolApproach(samples, arm, place.translation()), 0.01);
   EXPECT_GT(cell.ur(i).motion_commands_received(), 0u);
   // The bridge counts the job after it has written the last progress (which may reach us first).
-  const auto counted_by = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  while (cell.bridge().status().jobs_succeeded == 0 &&
-         std::chrono::steady_clock::now() < counted_by) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  WaitFor([&] { return cell.bridge().status().jobs_succeeded != 0; }, 2s);
   EXPECT_EQ(cell.bridge().status().jobs_succeeded, 1);
 }
 
