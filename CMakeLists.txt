@@ -14,6 +14,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(GRASPD_BUILD_TESTS "Build the unit and service tests" ON)
 option(GRASPD_BUILD_BENCH "Build the benchmarks" ON)
 option(GRASPD_WERROR "Treat warnings in graspd's own code as errors" ON)
+option(GRASPD_UNITY_BUILD "Compile each multi-file graspd library as a few unity sources" ON)
+set(GRASPD_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity source (GRASPD_UNITY_BUILD)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GraspdWarnings)

@@ -27,7 +27,7 @@ Rgb PixelColor(const ColorImage& image, double u, double v) {
   return Rgb{image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]};
 }
 
-bool HasImage(const CaptureFrame& frame) {
+bool HasUsableImage(const CaptureFrame& frame) {
   return frame.image.width_px > 0 && frame.image.height_px > 0;
 }
 
@@ -60,7 +60,7 @@ std::size_t AppendDepthPoints(const CaptureFrame& frame, const CaptureCameraMode
   const double fx = in.fx_px * sx, fy = in.fy_px * sy;
   const double cx = (in.cx_px + 0.5) * sx - 0.5, cy = (in.cy_px + 0.5) * sy - 0.5;
   const auto stride = static_cast<std::uint32_t>(std::max(stride_px, 1));
-  const bool colored = HasImage(frame);
+  const bool colored = HasUsableImage(frame);
   std::size_t added = 0;
   for (std::uint32_t v = 0; v < depth.height_px; v += stride) {
     for (std::uint32_t u = 0; u < depth.width_px; u += stride) {
@@ -98,7 +98,7 @@ std::size_t AppendFeaturePoints(const std::vector<CaptureFrame>& frames,
     const Eigen::Vector3d p_W = merged.sum / merged.count;
     Rgb color{255, 255, 255};
     for (std::size_t f : merged.frames) {
-      if (!HasImage(frames[f])) continue;
+      if (!HasUsableImage(frames[f])) continue;
       Eigen::Vector2d uv;
       if (!ProjectWithDistortion(camera, frames[f].X_WC.inverse() * p_W, &uv)) continue;
       if (uv.x() < -0.5 || uv.y() < -0.5 || uv.x() > frames[f].image.width_px - 0.5 ||

@@ -34,7 +34,8 @@ Error StoppedError(const StopToken& stop, const std::string& stage) {
   return Error{ErrorCode::kCancelled, "", "stopped during stage '" + stage + "'"};
 }
 
-bool HasImage(const CaptureFrame& frame) {
+// Any image field set: such a frame must carry a whole image of the camera's size (Validate).
+bool CarriesImage(const CaptureFrame& frame) {
   return frame.image.width_px > 0 || frame.image.height_px > 0 || !frame.image.rgb.empty();
 }
 
@@ -65,7 +66,7 @@ MaybeError Validate(const std::vector<CaptureFrame>& frames, const CaptureCamera
     const std::string why = WhyNotRigid(frame.X_WC.matrix());
     if (!why.empty())
       return InvalidArgument(FrameField(i, "X_WC"), "not a rigid transform: " + why);
-    if (HasImage(frame)) {
+    if (CarriesImage(frame)) {
       if (frame.image.width_px != in.width_px || frame.image.height_px != in.height_px) {
         return InvalidArgument(FrameField(i, "image"), std::to_string(frame.image.width_px) + "x" +
                                                            std::to_string(frame.image.height_px) +
@@ -160,7 +161,7 @@ Result<SparseReconstruction> ReconstructSparse(const std::vector<CaptureFrame>& 
   std::vector<std::size_t> frame_of;
   std::vector<Pose> X_WC;
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    if (HasImage(frames[i])) {
+    if (CarriesImage(frames[i])) {
       frame_of.push_back(i);
       X_WC.push_back(frames[i].X_WC);
     }

@@ -8,14 +8,13 @@
 #include "core/generative/depth_cv.h"
 #include "core/generative/depth_grasp_planner.h"
 #include "core/generative/map_grasps.h"
+#include "core/generative/mat_map_view.h"
 #include "core/generative/plan_region.h"
 
 namespace graspd {
 namespace {
 
 using namespace generative_internal;
-
-MapView View(const cv::Mat& m) { return MapView{m.ptr<float>(0), m.cols, m.rows, m.step1()}; }
 
 class AnalyticDepthPlanner final : public DepthGraspPlanner {
  public:
@@ -64,7 +63,8 @@ class AnalyticDepthPlanner final : public DepthGraspPlanner {
     grasp_options.peaks.exclude_border_px = 2;
     grasp_options.jaw_length_ratio = options.jaw_ratio;
     result.grasps_C =
-        GraspsFromMaps(GraspMapsView{View(quality), View(maps.angle_rad), View(maps.width_px)},
+        GraspsFromMaps(GraspMapsView{ViewOfFloatMat(quality), ViewOfFloatMat(maps.angle_rad),
+                                     ViewOfFloatMat(maps.width_px)},
                        region, request, grasp_options, name_, &result.reason);
     result.timings.push_back({"peaks", MillisecondsSince(t)});
     return result;

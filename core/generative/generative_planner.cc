@@ -15,6 +15,7 @@
 #include "core/generative/depth_cv.h"
 #include "core/generative/depth_grasp_planner.h"
 #include "core/generative/map_grasps.h"
+#include "core/generative/mat_map_view.h"
 #include "core/generative/model_card.h"
 #include "core/generative/plan_region.h"
 
@@ -26,6 +27,7 @@ using generative_internal::DepthMat;
 using generative_internal::InpaintDepthHoles;
 using generative_internal::ResizeTo;
 using generative_internal::ToRect;
+using generative_internal::ViewOfFloatMat;
 
 Error Precondition(const std::string& field, const std::string& message) {
   return Error{ErrorCode::kFailedPrecondition, field, message};
@@ -37,8 +39,6 @@ cv::Mat Blur(const cv::Mat& m, double sigma) {
   cv::GaussianBlur(m, out, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
   return out;
 }
-
-MapView View(const cv::Mat& m) { return MapView{m.ptr<float>(0), m.cols, m.rows, m.step1()}; }
 
 // The 1xCxHxW input blob of a crop, normalised as the card says.
 cv::Mat MakeBlob(const GenerativeModelCard& card, const cv::Mat& depth_m, const cv::Mat& rgb) {
@@ -206,8 +206,9 @@ class GenerativePlanner final : public DepthGraspPlanner {
     options.peaks.min_distance_px = card_.peak_min_distance_px;
     options.peaks.threshold = static_cast<float>(card_.peak_threshold);
     options.jaw_length_ratio = card_.jaw_length_ratio;
-    result.grasps_C = GraspsFromMaps(GraspMapsView{View(quality), View(angle), View(width)}, region,
-                                     request, options, name_, &result.reason);
+    result.grasps_C = GraspsFromMaps(
+        GraspMapsView{ViewOfFloatMat(quality), ViewOfFloatMat(angle), ViewOfFloatMat(width)},
+        region, request, options, name_, &result.reason);
     result.timings.push_back({"peaks", MillisecondsSince(t)});
     return result;
   }

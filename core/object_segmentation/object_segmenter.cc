@@ -21,21 +21,20 @@ namespace {
 
 using internal::MethodInput;
 
-// Built field by field: copying the whole struct trips GCC 12's
-// -Wmaybe-uninitialized on the optional Plane.
-Result<SegmentationContext> NormalizedContext(const SegmentationContext& context) {
-  SegmentationContext out;
+// Fills the caller's *out field by field: returning the struct by value (a copy of its optionals)
+// trips GCC 12's false -Wmaybe-uninitialized on the optional payloads.
+MaybeError NormalizeContext(const SegmentationContext& context, SegmentationContext* out) {
   if (!context.sensor_origin_F.allFinite()) {
     return InvalidArgument("segmentation_context.sensor_origin_F", "must be finite");
   }
-  out.sensor_origin_F = context.sensor_origin_F;
+  out->sensor_origin_F = context.sensor_origin_F;
   if (context.up_F) {
     const Eigen::Vector3d& up = *context.up_F;
     const double norm = up.norm();
     if (!up.allFinite() || norm < 1e-9) {
       return InvalidArgument("segmentation_context.up_F", "must be a finite, non-zero vector");
     }
-    out.up_F = up / norm;
+    out->up_F = up / norm;
   }
   if (context.support_plane_F) {
     const Plane& plane = *context.support_plane_F;
@@ -44,9 +43,9 @@ Result<SegmentationContext> NormalizedContext(const SegmentationContext& context
       return InvalidArgument("segmentation_context.support_plane_F",
                              "needs a finite, non-zero normal and a finite offset");
     }
-    out.support_plane_F = Plane{plane.normal / norm, plane.d / norm};
+    out->support_plane_F = Plane{plane.normal / norm, plane.d / norm};
   }
-  return out;
+  return std::nullopt;
 }
 
 // Finite points (colours kept), voxel-downsampled when voxel_size_m > 0.
@@ -140,8 +139,8 @@ Result<ObjectSegment> SegmentObject(const PointCloud& labelled_cloud, Segmentati
                                                   std::to_string(static_cast<int>(method)));
   }
   if (MaybeError e = ValidateSegmentationConfig(config)) return *e;
-  Result<SegmentationContext> normalized = NormalizedContext(context);
-  if (!normalized.ok()) return normalized.error();
+  SegmentationContext normalized;
+  if (MaybeError e = NormalizeContext(context, &normalized)) return *e;
 
   try {
     ObjectSegment segment;
@@ -150,13 +149,13 @@ Result<ObjectSegment> SegmentObject(const PointCloud& labelled_cloud, Segmentati
       segment = KeepFinite(labelled_cloud);
     } else {
       MethodInput input = Prepare(labelled_cloud, config.voxel_size_m);
-      if (DropsSupport(method) && config.drop_support_points && normalized->support_plane_F) {
-        DropSupportPoints(*normalized->support_plane_F, *normalized, config, &input);
+      if (DropsSupport(method) && config.drop_support_points && normalized.support_plane_F) {
+        DropSupportPoints(*normalized.support_plane_F, normalized, config, &input);
       }
       if (input.points.empty()) {
         segment.reason = finite == 0 ? "no finite points" : "no points off the support plane";
       } else {
-        segment = Dispatch(method, input, *normalized, config);
+        segment = Dispatch(method, input, normalized, config);
       }
       segment.segmented_points = input.points.size();
     }
