@@ -143,7 +143,8 @@ TEST(ServiceLimitsTest, IdleUploadIsEndedAndItsPartialSceneFreed) {
   EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
   EXPECT_NE(status.error_message().find("limits.session_idle_timeout_ms"), std::string::npos)
       << status.error_message();
-  EXPECT_EQ(server.server().admission().stats().ended_idle, 1u);
+  // The watchdog counts the session after ending it, so the client can see the end first.
+  EXPECT_TRUE(Eventually([&] { return server.server().admission().stats().ended_idle == 1u; }));
 }
 
 TEST(ServiceLimitsTest, IdleStrandSessionIsEnded) {
