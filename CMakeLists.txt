@@ -15,7 +15,7 @@ option(GRASPD_BUILD_TESTS "Build the unit and service tests" ON)
 option(GRASPD_BUILD_BENCH "Build the benchmarks" ON)
 option(GRASPD_WERROR "Treat warnings in graspd's own code as errors" ON)
 # Unity sources: the PCL / OpenCV / gRPC headers are parsed and their templates instantiated once per
-# 8 files instead of once per file (library objects ~1220 -> ~600 CPU s; bench/RESULTS.md "Build
+# 8 files instead of once per file (library objects 1148 -> 538 CPU s natively; bench/RESULTS.md "Build
 # time"). OFF gives one object per file, for quicker rebuilds while editing one file. File-local
 # helpers therefore need names that are unique within their library.
 option(GRASPD_UNITY_BUILD "Compile each multi-file graspd library as a few unity sources" ON)
