@@ -10,9 +10,12 @@
 
 #include "tests/server/fault_checks.h"
 #include "tests/support/test_data.h"
+#include "tests/support/wait_for.h"
 
 namespace graspd::server::testing {
 namespace {
+
+using graspd::testing::WaitFor;
 
 // Holds plans on the worker (ServiceHooks::before_plan) until opened.
 class Gate {
@@ -34,15 +37,6 @@ class Gate {
   std::condition_variable open_cv_;
   bool open_ = false;
 };
-
-bool WaitUntil(const std::function<bool()>& done) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > give_up) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
 
 TEST(FaultCancelTest, CallsCancelledWhileRunningAndQueuedAllEnd) {
   GRASPD_REQUIRE_DATA(graspd::testing::DataPath("clouds/gpd/table_mug.pcd"));
@@ -66,7 +60,8 @@ TEST(FaultCancelTest, CallsCancelledWhileRunningAndQueuedAllEnd) {
     });
   }
   const PlanningWorkerPool& pool = server.server().pool();
-  ASSERT_TRUE(WaitUntil([&] { return pool.running() == 2 && pool.queued() == 4; }));
+  ASSERT_TRUE(
+      WaitFor([&] { return pool.running() == 2 && pool.queued() == 4; }, std::chrono::seconds(60)));
   for (auto& c : contexts) c->TryCancel();
   gate->Open();
   for (auto& t : calls) t.join();

@@ -8,10 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/wait_for.h"
+
 namespace graspd::server {
 namespace {
 
+using graspd::testing::WaitFor;
 using std::chrono::milliseconds;
+
+// How long a test waits for the trimmer's thread to trim.
+constexpr std::chrono::seconds kTrimmed{30};
 
 struct ScriptedPool {
   std::atomic<bool> idle{true};
@@ -21,26 +27,17 @@ struct ScriptedPool {
   }
 };
 
-bool WaitFor(const std::function<bool()>& done) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > give_up) return false;
-    std::this_thread::sleep_for(milliseconds(5));
-  }
-  return true;
-}
-
 TEST(IdleMemoryTrimmerTest, TrimsOnceWhenQuietThenOnlyAfterNewWork) {
   ScriptedPool pool;
   std::atomic<int> trims{0};
   IdleMemoryTrimmer trimmer(
       pool.probe(), [&] { ++trims; }, milliseconds(50), milliseconds(5));
-  ASSERT_TRUE(WaitFor([&] { return trims.load() == 1; }));  // start-up counts as activity
+  ASSERT_TRUE(WaitFor([&] { return trims.load() == 1; }, kTrimmed));  // start-up counts as activity
   std::this_thread::sleep_for(milliseconds(300));
   EXPECT_EQ(trims.load(), 1);  // nothing happened since: nothing to give back
   pool.completed = 3;          // a burst that finished between two polls
-  ASSERT_TRUE(WaitFor([&] { return trims.load() == 2; }));
-  EXPECT_TRUE(WaitFor([&] { return trimmer.trims() == 2u; }));
+  ASSERT_TRUE(WaitFor([&] { return trims.load() == 2; }, kTrimmed));
+  EXPECT_TRUE(WaitFor([&] { return trimmer.trims() == 2u; }, kTrimmed));
 }
 
 TEST(IdleMemoryTrimmerTest, NeverTrimsWhileBusy) {
@@ -48,7 +45,7 @@ TEST(IdleMemoryTrimmerTest, NeverTrimsWhileBusy) {
   std::atomic<int> trims{0};
   IdleMemoryTrimmer trimmer(
       pool.probe(), [&] { ++trims; }, milliseconds(50), milliseconds(5));
-  ASSERT_TRUE(WaitFor([&] { return trims.load() == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return trims.load() == 1; }, kTrimmed));
   pool.idle = false;  // load starts: work is always queued or running
   const int before = trims.load();
   for (int i = 0; i < 60; ++i) {
@@ -60,7 +57,7 @@ TEST(IdleMemoryTrimmerTest, NeverTrimsWhileBusy) {
   std::this_thread::sleep_for(milliseconds(300));
   EXPECT_EQ(trims.load(), busy);  // still busy: no trim
   pool.idle = true;               // load over
-  EXPECT_TRUE(WaitFor([&] { return trims.load() == busy + 1; }));
+  EXPECT_TRUE(WaitFor([&] { return trims.load() == busy + 1; }, kTrimmed));
 }
 
 }  // namespace

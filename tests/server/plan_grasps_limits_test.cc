@@ -8,24 +8,16 @@
 
 #include "tests/server/test_server.h"
 #include "tests/support/test_data.h"
+#include "tests/support/wait_for.h"
 
 namespace graspd::server::testing {
 namespace {
 
+using graspd::testing::WaitFor;
 using namespace std::chrono_literals;
 
 std::string TableMug() {
   return graspd::testing::ReadFileBytes(graspd::testing::DataPath("clouds/gpd/table_mug.pcd"));
-}
-
-template <typename Pred>
-bool WaitFor(Pred pred, std::chrono::milliseconds timeout = 10s) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!pred()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(2ms);
-  }
-  return true;
 }
 
 TEST(PlanGraspsLimitsTest, MessageOverTheServerLimitIsResourceExhausted) {

@@ -12,10 +12,12 @@
 #include "robot_bridge/motion/motion_limits.h"
 #include "robot_bridge/ur/rtde_client.h"
 #include "tests/robot_bridge/bridge/cell_fixture.h"
+#include "tests/support/wait_for.h"
 
 namespace graspd::bridge::testing {
 namespace {
 
+using graspd::testing::WaitFor;
 using namespace std::chrono_literals;
 
 std::vector<v1::PickStage> Stages(const std::vector<v1::PickResponse>& progress) {
@@ -75,15 +77,6 @@ double ClosestToolApproach(const std::vector<JointVector>& samples, const Bridge
     best = std::min(best, (ToolPoseInWorld(arm.safety, q).translation() - p_W).norm());
   }
   return best;
-}
-
-bool WaitFor(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (condition()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return condition();
 }
 
 std::size_t MovingArm(SimulatedCell& cell) {

@@ -10,10 +10,12 @@
 
 #include "tests/server/test_server.h"
 #include "tests/support/test_data.h"
+#include "tests/support/wait_for.h"
 
 namespace graspd::server::testing {
 namespace {
 
+using graspd::testing::WaitFor;
 using std::chrono::milliseconds;
 
 ServerConfig LimitsConfig(int max_sessions, int max_in_flight, int idle_timeout_ms = 60'000) {
@@ -28,17 +30,6 @@ std::int64_t OpenSessions(const TestServer& server, const std::string& kind) {
   const AdmissionStats stats = const_cast<TestServer&>(server).server().admission().stats();
   auto it = stats.sessions_open.find(kind);
   return it == stats.sessions_open.end() ? 0 : it->second;
-}
-
-// Polls `done` for up to 10 s (the server admits a call on its own threads).
-template <typename Done>
-bool Eventually(Done done) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(milliseconds(5));
-  }
-  return true;
 }
 
 // An UploadScene stream whose header (declaring `declared` bytes) is sent.
@@ -88,7 +79,7 @@ TEST(ServiceLimitsTest, OneSessionMoreThanMaxSessionsIsRefusedUntilOneEnds) {
   GRASPD_REQUIRE_DATA(path);
   TestServer server(LimitsConfig(/*max_sessions=*/1, /*max_in_flight=*/16));
   auto first = std::make_unique<OpenUpload>(server.stub(), "first", 1000);
-  ASSERT_TRUE(Eventually([&] { return OpenSessions(server, "UploadScene") == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return OpenSessions(server, "UploadScene") == 1; }));
 
   OpenUpload second(server.stub(), "second", 1000);
   const grpc::Status refused = second.Close();
@@ -111,7 +102,7 @@ TEST(ServiceLimitsTest, OneSessionMoreThanMaxSessionsIsRefusedUntilOneEnds) {
 TEST(ServiceLimitsTest, CallsInFlightPerClientAreCappedButHealthIsExempt) {
   TestServer server(LimitsConfig(/*max_sessions=*/8, /*max_in_flight=*/1));
   auto upload = std::make_unique<OpenUpload>(server.stub(), "held", 1000);
-  ASSERT_TRUE(Eventually([&] { return OpenSessions(server, "UploadScene") == 1; }));
+  ASSERT_TRUE(WaitFor([&] { return OpenSessions(server, "UploadScene") == 1; }));
 
   const grpc::Status refused = PlanEmpty(server);
   EXPECT_EQ(refused.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
@@ -131,10 +122,10 @@ TEST(ServiceLimitsTest, IdleUploadIsEndedAndItsPartialSceneFreed) {
   TestServer server(LimitsConfig(8, 16, /*idle_timeout_ms=*/200));
   OpenUpload upload(server.stub(), "idle", 1000);
   ASSERT_TRUE(upload.Send(std::string(100, 'x')));
-  ASSERT_TRUE(Eventually([&] { return server.server().scenes().used_bytes() == 1000; }));
+  ASSERT_TRUE(WaitFor([&] { return server.server().scenes().used_bytes() == 1000; }));
 
   const auto start = std::chrono::steady_clock::now();
-  ASSERT_TRUE(Eventually([&] { return server.server().scenes().used_bytes() == 0; }));
+  ASSERT_TRUE(WaitFor([&] { return server.server().scenes().used_bytes() == 0; }));
   EXPECT_GE(std::chrono::steady_clock::now() - start, milliseconds(150));
   EXPECT_EQ(server.server().scenes().scene_count(), 0u);
   EXPECT_EQ(OpenSessions(server, "UploadScene"), 0);
@@ -144,7 +135,7 @@ TEST(ServiceLimitsTest, IdleUploadIsEndedAndItsPartialSceneFreed) {
   EXPECT_NE(status.error_message().find("limits.session_idle_timeout_ms"), std::string::npos)
       << status.error_message();
   // The watchdog counts the session after ending it, so the client can see the end first.
-  EXPECT_TRUE(Eventually([&] { return server.server().admission().stats().ended_idle == 1u; }));
+  EXPECT_TRUE(WaitFor([&] { return server.server().admission().stats().ended_idle == 1u; }));
 }
 
 TEST(ServiceLimitsTest, IdleStrandSessionIsEnded) {
@@ -156,7 +147,7 @@ TEST(ServiceLimitsTest, IdleStrandSessionIsEnded) {
   const grpc::Status status = stream->Finish();
   EXPECT_EQ(status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
   EXPECT_NE(status.error_message().find("limits.session_idle_timeout_ms"), std::string::npos);
-  EXPECT_TRUE(Eventually([&] { return OpenSessions(server, "TrackGrasp") == 0; }));
+  EXPECT_TRUE(WaitFor([&] { return OpenSessions(server, "TrackGrasp") == 0; }));
 }
 
 TEST(ServiceLimitsTest, UploadThatKeepsSendingOutlivesTheIdleTimeout) {
@@ -182,7 +173,7 @@ TEST(ServiceLimitsTest, MaxConcurrentStreamsHoldsBackStreamsOnOneConnection) {
   for (TestServer* s : {&server, &limited}) {
     grpc::ClientContext held_context;
     auto held = s->stub().TrackGrasp(&held_context);
-    ASSERT_TRUE(Eventually([&] { return OpenSessions(*s, "TrackGrasp") == 1; }));
+    ASSERT_TRUE(WaitFor([&] { return OpenSessions(*s, "TrackGrasp") == 1; }));
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + milliseconds(500));
     v1::PlanGraspsResponse response;
