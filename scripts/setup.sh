@@ -12,6 +12,7 @@ PACKAGES=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmodbus-dev libtbb-dev
+  libbullet-dev libembree-dev ccache
   clang-format
   procps python3 util-linux
   prometheus-cpp-dev openssl libssl-dev

@@ -34,6 +34,7 @@ add_subdirectory(core)
 add_subdirectory(server)
 add_subdirectory(client)
 add_subdirectory(robot_bridge)
+add_subdirectory(sim)
 add_subdirectory(deploy)
 
 add_test(NAME clang_format_check COMMAND bash ${GRASPD_ROOT}/scripts/check_format.sh)

@@ -1,0 +1,1 @@
+graspd_test(sim_object_set_test SOURCES object_set_test.cc DEPS graspd_sim_objects)

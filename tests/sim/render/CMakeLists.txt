@@ -1,0 +1,2 @@
+graspd_test(sim_depth_renderer_test SOURCES depth_renderer_test.cc DEPS graspd_sim_render)
+graspd_test(sim_sensor_noise_test SOURCES sensor_noise_test.cc DEPS graspd_sim_render)
