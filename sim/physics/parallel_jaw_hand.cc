@@ -86,6 +86,10 @@ ParallelJawHand::ParallelJawHand(PhysicsWorld& world, HandConfig config) : impl_
   h.finger_shape->initializePolyhedralFeatures();
   btVector3 inertia;
   h.finger_shape->calculateLocalInertia(config.finger_mass_kg, inertia);
+  // A real finger is guided by the gripper's rigid linkage. An iterative solver holds a light
+  // finger's orientation only loosely (a 50 g finger tilted 2 degrees under the 40 N squeeze and
+  // let a held box slip), so the finger turns like the hand it is built into: 1000x the inertia.
+  inertia *= 1000.0;
   for (int k = 0; k < 2; ++k) {
     btRigidBody::btRigidBodyConstructionInfo info(config.finger_mass_kg, nullptr, h.finger_shape.get(),
                                                   inertia);

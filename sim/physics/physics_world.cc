@@ -171,6 +171,13 @@ Eigen::Isometry3d PhysicsWorld::ObjectPose(int handle) const {
   return FromBt(it->second.body->getWorldTransform()) * it->second.model->X_OB.inverse();
 }
 
+void PhysicsWorld::SetObjectVelocity(int handle, const Eigen::Vector3d& v_W_mps) {
+  auto it = impl_->objects.find(handle);
+  GRASPD_CHECK_MSG(it != impl_->objects.end(), "unknown object handle");
+  it->second.body->activate(true);
+  it->second.body->setLinearVelocity(ToBt(v_W_mps));
+}
+
 void PhysicsWorld::ObjectBounds(int handle, Eigen::Vector3d* min_W, Eigen::Vector3d* max_W) const {
   // From the mesh vertices: Bullet's own box of a rotated compound is the box of a rotated box.
   const Eigen::Isometry3d X_WO = ObjectPose(handle);

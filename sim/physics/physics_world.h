@@ -49,6 +49,8 @@ class PhysicsWorld {
   std::vector<int> ObjectHandles() const;  // in insertion order
   const ObjectModel& Model(int handle) const;
   Eigen::Isometry3d ObjectPose(int handle) const;  // X_WO
+  // Sets the linear velocity of the object's centre of mass (W, m/s) and wakes it.
+  void SetObjectVelocity(int handle, const Eigen::Vector3d& v_W_mps);
   // World-frame axis-aligned bounds of the object's collision pieces (tight: from their vertices).
   void ObjectBounds(int handle, Eigen::Vector3d* min_W, Eigen::Vector3d* max_W) const;
 

@@ -1,1 +1,1 @@
-# tests/sim/physics
+graspd_test(sim_physics_world_test SOURCES physics_world_test.cc DEPS graspd_sim_physics)

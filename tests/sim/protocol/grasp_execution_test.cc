@@ -47,6 +47,16 @@ TEST_F(BoxGraspTest, ACentredGraspAcrossTheNarrowSideLiftsIt) {
   EXPECT_GT(e.simulated_s, 2.0);  // close + 1 s lift + 1 s hold
 }
 
+TEST_F(BoxGraspTest, AShallowGraspNearTheTopStillHolds) {
+  // Fingertips 8 mm below the top face: Coulomb friction does not depend on the contact's area,
+  // and 2 x 0.5 x 40 N is 20 times the box's weight.
+  for (double z : {0.052, 0.045}) {
+    const GraspExecution e = ExecuteGrasp(world_, hand_, TopGrasp(z), 0.07, ApproachKind::kTop);
+    EXPECT_EQ(e.outcome, GraspOutcome::kSuccess) << z << " " << GraspOutcomeName(e.outcome) << " closed " << e.closed_opening_m;
+    world_.Settle(3.0);
+  }
+}
+
 TEST_F(BoxGraspTest, AnOpeningNarrowerThanTheBoxCollidesOnApproach) {
   const GraspExecution e = ExecuteGrasp(world_, hand_, TopGrasp(0.035), 0.04, ApproachKind::kTop);
   EXPECT_EQ(e.outcome, GraspOutcome::kCollisionOnApproach) << GraspOutcomeName(e.outcome);
