@@ -80,6 +80,10 @@ PhysicsWorld::PhysicsWorld(PhysicsConfig config) : impl_(std::make_unique<Impl>(
   w.world->getSolverInfo().m_numIterations = config.solver_iterations;
   // Randomized constraint order would tie results to Bullet's own global seed.
   w.world->getSolverInfo().m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  // Friction along two cached tangent directions per contact: without them a can held by its
+  // fingertips above its equator crept down the hull's facets and slipped at any mu (even 1.0;
+  // tests/sim/protocol/grasp_execution_test.cc, GraspExecutionYcbTest).
+  w.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
 
   const double h = config.table_half_extent_m;
   w.table.shape = std::make_unique<btBoxShape>(btVector3(h, h, 0.025));

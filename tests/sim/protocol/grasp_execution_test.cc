@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "tests/sim/support/box_object.h"
+#include "tests/support/test_data.h"
 
 namespace graspd::sim {
 namespace {
@@ -132,6 +133,33 @@ TEST(GraspExecutionFrictionTest, AHeavyBoxSlipsWhenFrictionCannotHoldIt) {
   EXPECT_TRUE(e.outcome == GraspOutcome::kSlippedDuringLift || e.outcome == GraspOutcome::kDroppedDuringHold)
       << GraspOutcomeName(e.outcome);
   EXPECT_LT(world.ObjectPose(handle).translation().z(), 0.05);
+}
+
+// A real V-HACD hull: the chips can lying on its side, held across its diameter by a top grasp
+// whose fingertips reach its equator or stop 1 cm above it (contact normals 15 degrees from the
+// closing axis, inside the friction cone of mu = 0.5); with the fingertips 1 cm below the
+// equator the palm meets the can's top first.
+TEST(GraspExecutionYcbTest, AChipsCanHeldByItsFingertipsAboveTheEquatorHolds) {
+  const auto folder = graspd::testing::DataPath("meshes/ycb/YcbChipsCan");
+  GRASPD_REQUIRE_DATA(folder);
+  auto can = LoadObjectFolder(folder.string());
+  ASSERT_TRUE(can.ok()) << can.error().ToString();
+  for (const auto& [above_m, expected] : {std::pair{0.0, GraspOutcome::kSuccess}, {0.01, GraspOutcome::kSuccess},
+                                          {-0.01, GraspOutcome::kCollisionOnApproach}}) {
+    PhysicsWorld world(PhysicsConfig{});
+    Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+    X_WO.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X_WO.translation() = Eigen::Vector3d(0, 0.12, 0.05);
+    const int h = world.AddObject(can.value(), X_WO);
+    world.Settle(3.0);
+    Eigen::Vector3d lo, hi;
+    world.ObjectBounds(h, &lo, &hi);
+    Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+    X_WG.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_WG.translation() = (lo + hi) / 2 + Eigen::Vector3d(0, 0, above_m);
+    const GraspExecution e = ExecuteGrasp(world, HandConfig{}, X_WG, 0.1, ApproachKind::kTop);
+    EXPECT_EQ(e.outcome, expected) << above_m << ": " << GraspOutcomeName(e.outcome);
+  }
 }
 
 TEST(GraspExecutionTest, OutcomeNamesAreTheIssuesWords) {
