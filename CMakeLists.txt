@@ -21,6 +21,23 @@ option(GRASPD_WERROR "Treat warnings in graspd's own code as errors" ON)
 option(GRASPD_UNITY_BUILD "Compile each multi-file graspd library as a few unity sources" ON)
 set(GRASPD_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity source (GRASPD_UNITY_BUILD)")
 
+# A compiler cache outside the build dir (Debian's ccache, in ~/.cache/ccache unless CCACHE_DIR says
+# otherwise), so a machine that built this tree before recompiles only what a change touches.
+# Paths are hashed relative to the source dir (another clone at the same path hits too) and the shared
+# test PCH (tests/CMakeLists.txt) is hashed by content, which ccache only does with that sloppiness.
+# OFF, or no ccache installed: plain compiles.
+option(GRASPD_CCACHE "Compile through ccache when it is installed" ON)
+if(GRASPD_CCACHE)
+  find_program(GRASPD_CCACHE_PROGRAM ccache)
+  if(GRASPD_CCACHE_PROGRAM)
+    set(graspd_ccache_launcher ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${GRASPD_CCACHE_PROGRAM})
+    set(CMAKE_C_COMPILER_LAUNCHER ${graspd_ccache_launcher})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${graspd_ccache_launcher})
+  endif()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GraspdWarnings)
 include(GraspdSanitizers)

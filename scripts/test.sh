@@ -17,6 +17,9 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 STAGES="${GRASPD_TEST_STAGES:-native container sanitize fuzz}"
 "$ROOT/scripts/setup.sh"
+# ccache (CMakeLists.txt GRASPD_CCACHE) keeps its objects outside the clone; sized for both builds.
+export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-8G}"
+command -v ccache >/dev/null && ccache --zero-stats >/dev/null 2>&1 || true
 BUILD="${GRASPD_BUILD_DIR:-$ROOT/build}"
 JOBS="${GRASPD_JOBS:-2}"
 export GRASPD_JOBS="$JOBS"
@@ -87,4 +90,5 @@ if has_stage fuzz; then
     "$ROOT/scripts/fuzz_test.sh"
   stage_done fuzz
 fi
+command -v ccache >/dev/null && ccache --show-stats 2>/dev/null | grep -E "Hits|Misses|Cache size" || true
 echo "[test] all stages passed: $STAGES"

@@ -13,7 +13,8 @@ graspd_target_warnings(graspd_test_support)
 # GCC rejects a PCH made with other code-generation flags or predefined macros, so every test is
 # compiled like this target: -pthread (gRPC's targets add it; it defines _REENTRANT) and -fPIC
 # (PCL's imported targets add it to whatever links them; graspd_test adds it to the rest).
-target_compile_options(graspd_test_support PUBLIC -pthread)
+# -fpch-preprocess lets ccache (CMakeLists.txt GRASPD_CCACHE) cache compiles that use the GCC PCH.
+target_compile_options(graspd_test_support PUBLIC -pthread $<$<CXX_COMPILER_ID:GNU>:-fpch-preprocess>)
 target_link_libraries(graspd_test_support PUBLIC GTest::gmock Eigen3::Eigen)
 target_precompile_headers(graspd_test_support PRIVATE
   <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Geometry>

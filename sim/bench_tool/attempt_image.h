@@ -10,7 +10,8 @@
 namespace graspd::sim {
 
 // Writes `path`; false when the file cannot be written.
-bool WriteAttemptImage(const std::string& path, const RenderedFrame& frame, const PinholeCamera& camera,
-                       const Eigen::Isometry3d& X_WC, const AttemptRecord& record, double finger_width_m);
+bool WriteAttemptImage(const std::string& path, const RenderedFrame& frame,
+                       const PinholeCamera& camera, const Eigen::Isometry3d& X_WC,
+                       const AttemptRecord& record, double finger_width_m);
 
 }  // namespace graspd::sim

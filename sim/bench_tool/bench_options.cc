@@ -30,12 +30,14 @@ Result<Gripper> GripperByName(const std::string& name) {
     g.max_force_n = 125.0;
     return g;
   }
-  return InvalidArgument("--gripper", "unknown gripper \"" + name +
-                                          "\" (known: onrobot_rg2, onrobot_rg6, robotiq_2f85, robotiq_2f140)");
+  return InvalidArgument("--gripper",
+                         "unknown gripper \"" + name +
+                             "\" (known: onrobot_rg2, onrobot_rg6, robotiq_2f85, robotiq_2f140)");
 }
 
 std::uint64_t RoundSeed(std::uint64_t seed, int index) {
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1;  // splitmix64
+  std::uint64_t z =
+      seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1;  // splitmix64
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
@@ -49,7 +51,8 @@ Result<BenchPlan> PlanBench(const BenchOptions& o) {
   plan.round.scene.object_count = scene.value() == SceneKind::kSingle ? 1 : o.objects;
   if (o.objects < 1 || o.objects > 20) return InvalidArgument("--objects", "must be in [1, 20]");
   if (o.rounds < 1) return InvalidArgument("--rounds", "must be >= 1");
-  if (o.render_threads < 1 || o.render_threads > 64) return InvalidArgument("--render-threads", "must be in [1, 64]");
+  if (o.render_threads < 1 || o.render_threads > 64)
+    return InvalidArgument("--render-threads", "must be in [1, 64]");
   if (!std::isfinite(o.friction) || o.friction <= 0 || o.friction > 2) {
     return InvalidArgument("--friction", "must be in (0, 2]");
   }
@@ -62,9 +65,11 @@ Result<BenchPlan> PlanBench(const BenchOptions& o) {
   } else if (o.planner == "generative") {
     plan.service.planner = graspd::v1::PLANNER_GENERATIVE;
   } else {
-    return InvalidArgument("--planner", "must be auto, box, antipodal or generative (got \"" + o.planner + "\")");
+    return InvalidArgument(
+        "--planner", "must be auto, box, antipodal or generative (got \"" + o.planner + "\")");
   }
-  const std::string input = o.input.empty() ? (o.planner == "generative" ? "rgbd" : "cloud") : o.input;
+  const std::string input =
+      o.input.empty() ? (o.planner == "generative" ? "rgbd" : "cloud") : o.input;
   if (input == "cloud") {
     plan.service.input = BenchInput::kCloud;
   } else if (input == "rgbd") {
@@ -73,7 +78,8 @@ Result<BenchPlan> PlanBench(const BenchOptions& o) {
     return InvalidArgument("--input", "must be cloud or rgbd (got \"" + input + "\")");
   }
   if (o.planner == "generative" && plan.service.input == BenchInput::kCloud) {
-    return InvalidArgument("--input", "the generative planner plans on depth images: use --input rgbd");
+    return InvalidArgument("--input",
+                           "the generative planner plans on depth images: use --input rgbd");
   }
   auto gripper = GripperByName(o.gripper);
   if (!gripper) return gripper.error();

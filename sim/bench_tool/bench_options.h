@@ -13,15 +13,15 @@ namespace graspd::sim {
 struct BenchOptions {
   std::string server = "127.0.0.1:50051";
   std::string scene = "single";
-  int objects = 5;                 // pile / packed
+  int objects = 5;  // pile / packed
   int rounds = 10;
-  std::string object_set;          // default: $GRASP_DATA_DIR/meshes/ycb
-  std::string planner = "auto";    // auto | box | antipodal | generative
-  std::string input;               // cloud | rgbd; default rgbd for generative, else cloud
+  std::string object_set;        // default: $GRASP_DATA_DIR/meshes/ycb
+  std::string planner = "auto";  // auto | box | antipodal | generative
+  std::string input;             // cloud | rgbd; default rgbd for generative, else cloud
   std::string gripper = "onrobot_rg2";
   std::uint64_t seed = 1;
-  std::string out_dir;             // attempts.jsonl, summary.json, one PNG per attempt
-  bool json = false;               // JSON lines and the summary on stdout
+  std::string out_dir;  // attempts.jsonl, summary.json, one PNG per attempt
+  bool json = false;    // JSON lines and the summary on stdout
   double friction = 0.5;
   bool urdf_friction = false;
   bool ideal_sensor = false;

@@ -70,7 +70,8 @@ void BenchSummary::AddRound(const RoundResult& round) {
       continue;
     }
     physics_s_.push_back(r.physics_wall_s);
-    if (r.execution->outcome != GraspOutcome::kSuccess) ++failures_[GraspOutcomeName(r.execution->outcome)];
+    if (r.execution->outcome != GraspOutcome::kSuccess)
+      ++failures_[GraspOutcomeName(r.execution->outcome)];
   }
 }
 
@@ -112,16 +113,20 @@ std::string BenchSummary::ToText(double wall_s) const {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
-  s << "scene " << id_.scene << " x" << rounds_ << " rounds, planner " << id_.planner << " (" << id_.input
-    << "), mu " << (id_.urdf_friction ? std::string("urdf") : std::to_string(id_.friction)) << ", seed " << id_.seed
-    << "\n  GSR " << 100.0 * j["gsr"].get<double>() << " % (" << successes_ << "/" << attempts_ << ")  DR "
-    << 100.0 * j["dr"].get<double>() << " % (" << removed_ << "/" << placed_ << ")  no grasp " << no_grasp_
-    << "  errors " << errors_ << "\n  failures:";
+  s << "scene " << id_.scene << " x" << rounds_ << " rounds, planner " << id_.planner << " ("
+    << id_.input << "), mu "
+    << (id_.urdf_friction ? std::string("urdf") : nlohmann::json(id_.friction).dump()) << ", seed "
+    << id_.seed << "\n  GSR " << 100.0 * j["gsr"].get<double>() << " % (" << successes_ << "/"
+    << attempts_ << ")  DR " << 100.0 * j["dr"].get<double>() << " % (" << removed_ << "/"
+    << placed_ << ")  no grasp " << no_grasp_ << "  errors " << errors_ << "\n  failures:";
   if (failures_.empty()) s << " none";
   for (const auto& [reason, n] : failures_) s << " " << reason << " " << n << ";";
-  s << "\n  plan ms p50 " << j["plan_ms_p50"].get<double>() << " p99 " << j["plan_ms_p99"].get<double>()
-    << ", render ms p50 " << j["render_ms_p50"].get<double>() << ", physics s/attempt p50 "
-    << j["physics_s_per_attempt_p50"].get<double>() << ", wall " << wall_s << " s\n";
+  s << "\n  plan ms p50 " << j["plan_ms_p50"].get<double>() << " p99 "
+    << j["plan_ms_p99"].get<double>() << ", render ms p50 " << j["render_ms_p50"].get<double>();
+  s.precision(3);
+  s << ", physics s/attempt p50 " << j["physics_s_per_attempt_p50"].get<double>();
+  s.precision(1);
+  s << ", wall " << wall_s << " s\n";
   return s.str();
 }
 

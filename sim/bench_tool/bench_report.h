@@ -39,7 +39,8 @@ class BenchSummary {
 
  private:
   BenchIdentity id_;
-  int rounds_ = 0, attempts_ = 0, successes_ = 0, placed_ = 0, removed_ = 0, no_grasp_ = 0, errors_ = 0;
+  int rounds_ = 0, attempts_ = 0, successes_ = 0, placed_ = 0, removed_ = 0, no_grasp_ = 0,
+      errors_ = 0;
   std::map<std::string, int> failures_, round_ends_;
   std::vector<double> plan_ms_, render_ms_, physics_s_;
 };

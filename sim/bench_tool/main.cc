@@ -21,7 +21,9 @@ namespace {
 
 std::string DefaultObjectSet() {
   const char* data = std::getenv("GRASP_DATA_DIR");
-  return (std::filesystem::path(data != nullptr ? data : GRASPD_DEFAULT_DATA_DIR) / "meshes" / "ycb").string();
+  return (std::filesystem::path(data != nullptr ? data : GRASPD_DEFAULT_DATA_DIR) / "meshes" /
+          "ycb")
+      .string();
 }
 
 int Fail(const std::string& message) {
@@ -34,23 +36,30 @@ int Fail(const std::string& message) {
 int main(int argc, char** argv) {
   using namespace graspd::sim;
   BenchOptions o;
-  CLI::App app{"graspd-sim-bench: grasp success measured in Bullet, planned through graspd's PlanGrasps"};
+  CLI::App app{
+      "graspd-sim-bench: grasp success measured in Bullet, planned through graspd's PlanGrasps"};
   app.add_option("--server", o.server, "graspd address")->capture_default_str();
   app.add_option("--scene", o.scene, "single | pile | packed")->capture_default_str();
   app.add_option("--objects", o.objects, "objects per pile / packed scene")->capture_default_str();
   app.add_option("--rounds", o.rounds, "scenes (rounds of clutter removal)")->capture_default_str();
-  app.add_option("--object-set", o.object_set, "folder of object folders (default $GRASP_DATA_DIR/meshes/ycb)");
-  app.add_option("--planner", o.planner, "auto | box | antipodal | generative")->capture_default_str();
+  app.add_option("--object-set", o.object_set,
+                 "folder of object folders (default $GRASP_DATA_DIR/meshes/ycb)");
+  app.add_option("--planner", o.planner, "auto | box | antipodal | generative")
+      ->capture_default_str();
   app.add_option("--input", o.input, "cloud | rgbd (default: rgbd for generative, else cloud)");
   app.add_option("--gripper", o.gripper, "onrobot_rg2 | onrobot_rg6 | robotiq_2f85 | robotiq_2f140")
       ->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the whole run")->capture_default_str();
-  app.add_option("--out", o.out_dir, "write attempts.jsonl, summary.json and a PNG per attempt here");
+  app.add_option("--out", o.out_dir,
+                 "write attempts.jsonl, summary.json and a PNG per attempt here");
   app.add_flag("--json", o.json, "JSON lines per attempt and the summary on stdout");
-  app.add_option("--friction", o.friction, "one friction coefficient for every contact")->capture_default_str();
-  app.add_flag("--urdf-friction", o.urdf_friction, "use each object's URDF lateral friction instead");
+  app.add_option("--friction", o.friction, "one friction coefficient for every contact")
+      ->capture_default_str();
+  app.add_flag("--urdf-friction", o.urdf_friction,
+               "use each object's URDF lateral friction instead");
   app.add_flag("--ideal-sensor", o.ideal_sensor, "exact depth, no noise or dropouts (debugging)");
-  app.add_option("--render-threads", o.render_threads, "threads of the ray caster")->capture_default_str();
+  app.add_option("--render-threads", o.render_threads, "threads of the ray caster")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   auto plan = PlanBench(o);
@@ -74,43 +83,57 @@ int main(int argc, char** argv) {
   health_call.deadline = std::chrono::milliseconds(10'000);
   const grpc::Status health = client.Health(&serving, health_call);
   if (!health.ok() || serving != graspd::client::ServingStatus::kServing) {
-    return Fail("--server " + o.server + " is not serving: " + graspd::client::FormatStatus(health));
+    return Fail("--server " + o.server +
+                " is not serving: " + graspd::client::FormatStatus(health));
   }
   const GraspPlannerFn planner = MakeServicePlanner(client, plan.value().service);
 
-  BenchIdentity id{o.scene, o.planner, plan.value().service.input == BenchInput::kCloud ? "cloud" : "rgbd",
-                   set_dir, o.gripper, o.seed, plan.value().round.scene.object_count, o.friction, o.urdf_friction,
+  BenchIdentity id{o.scene,
+                   o.planner,
+                   plan.value().service.input == BenchInput::kCloud ? "cloud" : "rgbd",
+                   set_dir,
+                   o.gripper,
+                   o.seed,
+                   plan.value().round.scene.object_count,
+                   o.friction,
+                   o.urdf_friction,
                    o.ideal_sensor};
   BenchSummary summary(id);
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   int planner_errors = 0;
   for (int r = 0; r < o.rounds; ++r) {
-    const auto observer = [&](const RoundResult& round, const AttemptRecord& record, const RenderedFrame& frame) {
+    const auto observer = [&](const RoundResult& round, const AttemptRecord& record,
+                              const RenderedFrame& frame) {
       const nlohmann::json line = AttemptJson(id, round, r, record);
       if (attempts_file.is_open()) attempts_file << line.dump() << "\n";
       if (o.json) std::cout << line.dump() << "\n" << std::flush;
       if (!o.out_dir.empty()) {
-        const std::string png = (std::filesystem::path(o.out_dir) / ("round" + std::to_string(r) + "_attempt" +
-                                                                     std::to_string(record.attempt) + ".png"))
-                                    .string();
+        const std::string png =
+            (std::filesystem::path(o.out_dir) /
+             ("round" + std::to_string(r) + "_attempt" + std::to_string(record.attempt) + ".png"))
+                .string();
         WriteAttemptImage(png, frame, plan.value().round.camera, round.X_WC, record,
                           plan.value().round.hand.gripper.finger_width_m);
       }
       if (terminal) {
-        std::fprintf(stderr, "\r[%-30s] round %d/%d, attempt %d ", std::string(30 * (r + 1) / o.rounds, '#').c_str(),
-                     r + 1, o.rounds, record.attempt + 1);
+        std::fprintf(stderr, "\r[%-30s] round %d/%d, attempt %d ",
+                     std::string(30 * (r + 1) / o.rounds, '#').c_str(), r + 1, o.rounds,
+                     record.attempt + 1);
       }
     };
-    const RoundResult round =
-        RunClutterRemovalRound(plan.value().round, objects.value(), RoundSeed(o.seed, r), planner, observer);
+    const RoundResult round = RunClutterRemovalRound(plan.value().round, objects.value(),
+                                                     RoundSeed(o.seed, r), planner, observer);
     if (round.end_reason == "planner error") ++planner_errors;
     summary.AddRound(round);
   }
   if (terminal) std::fprintf(stderr, "\n");
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json summary_json = summary.ToJson(wall_s);
-  if (!o.out_dir.empty()) std::ofstream(std::filesystem::path(o.out_dir) / "summary.json") << summary_json.dump(2) << "\n";
+  if (!o.out_dir.empty())
+    std::ofstream(std::filesystem::path(o.out_dir) / "summary.json")
+        << summary_json.dump(2) << "\n";
   if (o.json) {
     std::cout << summary_json.dump() << "\n";
   } else {

@@ -71,7 +71,8 @@ void SetRgbd(const PlannerInput& in, graspd::v1::RgbdFrame& rgbd) {
 
 }  // namespace
 
-graspd::v1::PlanGraspsRequest BuildPlanRequest(const ServicePlannerConfig& config, const PlannerInput& in) {
+graspd::v1::PlanGraspsRequest BuildPlanRequest(const ServicePlannerConfig& config,
+                                               const PlannerInput& in) {
   graspd::v1::PlanGraspsRequest request;
   request.set_planner(config.planner);
   const Gripper& g = config.gripper;
@@ -116,7 +117,8 @@ PlannerAnswer AnswerFromResponse(const ServicePlannerConfig& config, const Plann
     answer.reason = response.reason().empty() ? "no grasp returned" : response.reason();
     for (const auto& object : response.objects()) {
       if (!object.no_grasp_reason().empty()) {
-        answer.reason += "; object " + std::to_string(object.id()) + ": " + object.no_grasp_reason();
+        answer.reason +=
+            "; object " + std::to_string(object.id()) + ": " + object.no_grasp_reason();
       }
     }
     return answer;
@@ -128,7 +130,8 @@ PlannerAnswer AnswerFromResponse(const ServicePlannerConfig& config, const Plann
     answer.reason = X_FG.error().ToString();
     return answer;
   }
-  const Eigen::Isometry3d X_WF = config.input == BenchInput::kCloud ? Eigen::Isometry3d::Identity() : in.X_WC;
+  const Eigen::Isometry3d X_WF =
+      config.input == BenchInput::kCloud ? Eigen::Isometry3d::Identity() : in.X_WC;
   answer.has_grasp = true;
   answer.X_WG = X_WF * X_FG.value();
   answer.opening_m = top.opening_m();
@@ -139,7 +142,8 @@ PlannerAnswer AnswerFromResponse(const ServicePlannerConfig& config, const Plann
     answer.approach = ApproachKind::kTop;
   } else {
     // Unspecified: top when the approach points down within 45 degrees.
-    answer.approach = answer.X_WG.linear().col(2).z() < -std::sqrt(0.5) ? ApproachKind::kTop : ApproachKind::kSide;
+    answer.approach = answer.X_WG.linear().col(2).z() < -std::sqrt(0.5) ? ApproachKind::kTop
+                                                                        : ApproachKind::kSide;
   }
   return answer;
 }

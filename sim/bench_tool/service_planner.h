@@ -29,7 +29,8 @@ struct ServicePlannerConfig {
 };
 
 // The request for one frame (exposed for tests).
-graspd::v1::PlanGraspsRequest BuildPlanRequest(const ServicePlannerConfig& config, const PlannerInput& in);
+graspd::v1::PlanGraspsRequest BuildPlanRequest(const ServicePlannerConfig& config,
+                                               const PlannerInput& in);
 
 // The top grasp of a response in W; has_grasp false with the response's reason when none.
 PlannerAnswer AnswerFromResponse(const ServicePlannerConfig& config, const PlannerInput& in,

@@ -40,7 +40,8 @@ TriangleMesh Merge(const std::vector<TriangleMesh>& parts) {
   for (const TriangleMesh& p : parts) {
     const auto base = static_cast<std::uint32_t>(merged.vertices.size());
     merged.vertices.insert(merged.vertices.end(), p.vertices.begin(), p.vertices.end());
-    for (const auto& t : p.triangles) merged.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    for (const auto& t : p.triangles)
+      merged.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   }
   return merged;
 }
@@ -81,18 +82,21 @@ std::vector<TriangleMesh> SplitConnectedParts(const TriangleMesh& mesh) {
   return parts;
 }
 
-Result<ObjectModel> ObjectModelFromParts(std::string name, double mass_kg, std::vector<TriangleMesh> parts) {
+Result<ObjectModel> ObjectModelFromParts(std::string name, double mass_kg,
+                                         std::vector<TriangleMesh> parts) {
   ObjectModel object;
   object.name = std::move(name);
   object.mass_kg = mass_kg;
   object.collision_parts = std::move(parts);
   // A piece of fewer than 4 vertices has no volume; V-HACD writes none, a hand-made file might.
-  std::erase_if(object.collision_parts, [](const TriangleMesh& p) { return p.vertices.size() < 4; });
+  std::erase_if(object.collision_parts,
+                [](const TriangleMesh& p) { return p.vertices.size() < 4; });
   if (object.collision_parts.empty() || !(mass_kg > 0)) {
     return InvalidArgument(object.name, "no convex piece with volume, or no mass");
   }
   const MassProperties mass = ConvexPiecesMassProperties(object.collision_parts, object.mass_kg);
-  if (!(mass.volume_m3 > 1e-9)) return InvalidArgument(object.name, "the collision pieces enclose no volume");
+  if (!(mass.volume_m3 > 1e-9))
+    return InvalidArgument(object.name, "the collision pieces enclose no volume");
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(mass.inertia_kgm2);
   Eigen::Matrix3d R_OB = eigen.eigenvectors();
   if (R_OB.determinant() < 0) R_OB.col(2) *= -1;
@@ -122,7 +126,8 @@ Result<ObjectModel> LoadObjectFolder(const std::string& folder) {
 
   const fs::path collision_path = dir / fields.value().collision_mesh;
   const auto collision_bytes = ReadText(collision_path);
-  if (!collision_bytes) return InvalidArgument(collision_path.string(), "cannot read the collision mesh");
+  if (!collision_bytes)
+    return InvalidArgument(collision_path.string(), "cannot read the collision mesh");
   auto format = MeshFormatFromPath(collision_path.string());
   if (!format) return format.error();
   auto collision = ReadMesh(*collision_bytes, format.value(), collision_path.string());
@@ -148,7 +153,8 @@ Result<std::vector<ObjectModel>> LoadObjectSet(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) return InvalidArgument("object_set", "not a folder: " + dir);
   std::vector<fs::path> folders;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "model.urdf")) folders.push_back(entry.path());
+    if (entry.is_directory() && fs::exists(entry.path() / "model.urdf"))
+      folders.push_back(entry.path());
   }
   std::sort(folders.begin(), folders.end());
   if (folders.empty()) {

@@ -64,13 +64,15 @@ Result<UrdfFields> ParseUrdfFields(std::string_view text, const std::string& fil
   if (!mass) return InvalidArgument(file + ".mass", "no <mass value=\"...\"/> element");
   const auto mass_kg = ParseNumber(*mass);
   if (!mass_kg || *mass_kg <= 0) {
-    return InvalidArgument(file + ".mass", "must be a positive number of kg (got \"" + *mass + "\")");
+    return InvalidArgument(file + ".mass",
+                           "must be a positive number of kg (got \"" + *mass + "\")");
   }
   fields.mass_kg = *mass_kg;
   if (const auto mu = AttributeOf(text, "lateral_friction", "value")) {
     const auto value = ParseNumber(*mu);
     if (!value || *value < 0) {
-      return InvalidArgument(file + ".lateral_friction", "must be a number >= 0 (got \"" + *mu + "\")");
+      return InvalidArgument(file + ".lateral_friction",
+                             "must be a number >= 0 (got \"" + *mu + "\")");
     }
     fields.lateral_friction = *value;
   }

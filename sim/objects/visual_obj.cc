@@ -62,7 +62,8 @@ std::shared_ptr<const Texture> ReadTexture(const std::string& path) {
 
 // Per-corner uv in the order core/mesh's OBJ reader emits triangles (fan triangulation of each
 // face, dropping none for the YCB meshes; a face whose triangle count differs aborts the uv).
-bool ReadCornerUv(std::string_view text, const TriangleMesh& mesh, std::vector<Eigen::Vector2f>& out) {
+bool ReadCornerUv(std::string_view text, const TriangleMesh& mesh,
+                  std::vector<Eigen::Vector2f>& out) {
   std::vector<Eigen::Vector2f> vt;
   std::vector<int> face_v, face_t;
   std::size_t pos = 0;
@@ -94,7 +95,8 @@ bool ReadCornerUv(std::string_view text, const TriangleMesh& mesh, std::vector<E
         face_t.push_back(t);
       }
       for (std::size_t k = 1; k + 1 < face_t.size(); ++k) {
-        if (face_v[0] == face_v[k] || face_v[k] == face_v[k + 1] || face_v[0] == face_v[k + 1]) continue;
+        if (face_v[0] == face_v[k] || face_v[k] == face_v[k + 1] || face_v[0] == face_v[k + 1])
+          continue;
         for (int idx : {face_t[0], face_t[k], face_t[k + 1]}) {
           const int i = idx > 0 ? idx - 1 : static_cast<int>(vt.size()) + idx;
           if (i < 0 || i >= static_cast<int>(vt.size())) return false;

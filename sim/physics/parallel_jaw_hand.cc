@@ -18,7 +18,8 @@ MaybeError ValidateHandConfig(const HandConfig& c) {
     return InvalidArgument("hand.palm_depth_m", "must be finite and >= 0");
   }
   if (!Positive(c.finger_mass_kg)) return InvalidArgument("hand.finger_mass_kg", "must be > 0");
-  if (!Positive(c.closing_speed_mps)) return InvalidArgument("hand.closing_speed_mps", "must be > 0");
+  if (!Positive(c.closing_speed_mps))
+    return InvalidArgument("hand.closing_speed_mps", "must be > 0");
   return std::nullopt;
 }
 
@@ -55,7 +56,8 @@ struct ParallelJawHand::Impl {
   }
 };
 
-ParallelJawHand::ParallelJawHand(PhysicsWorld& world, HandConfig config) : impl_(std::make_unique<Impl>()) {
+ParallelJawHand::ParallelJawHand(PhysicsWorld& world, HandConfig config)
+    : impl_(std::make_unique<Impl>()) {
   GRASPD_CHECK_MSG(!ValidateHandConfig(config), "HandConfig not validated");
   Impl& h = *impl_;
   h.world = &world.impl();
@@ -91,12 +93,14 @@ ParallelJawHand::ParallelJawHand(PhysicsWorld& world, HandConfig config) : impl_
   // let a held box slip), so the finger turns like the hand it is built into: 1000x the inertia.
   inertia *= 1000.0;
   for (int k = 0; k < 2; ++k) {
-    btRigidBody::btRigidBodyConstructionInfo info(config.finger_mass_kg, nullptr, h.finger_shape.get(),
-                                                  inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(config.finger_mass_kg, nullptr,
+                                                  h.finger_shape.get(), inertia);
     info.m_friction = friction;
-    info.m_startWorldTransform.setOrigin(btVector3(h.finger_x(k, g.max_opening_m), 0, h.finger_z()));
+    info.m_startWorldTransform.setOrigin(
+        btVector3(h.finger_x(k, g.max_opening_m), 0, h.finger_z()));
     h.fingers[k] = std::make_unique<btRigidBody>(info);
-    h.fingers[k]->setFlags(h.fingers[k]->getFlags() | BT_DISABLE_WORLD_GRAVITY);  // the arm holds it
+    h.fingers[k]->setFlags(h.fingers[k]->getFlags() |
+                           BT_DISABLE_WORLD_GRAVITY);  // the arm holds it
     h.fingers[k]->setActivationState(DISABLE_DEACTIVATION);
     h.fingers[k]->setUserIndex(-3);
     h.world->world->addRigidBody(h.fingers[k].get(), kGroupHand, kGroupStatic | kGroupObject);
@@ -244,7 +248,8 @@ std::vector<int> ParallelJawHand::ObjectsBetweenFingers() {
   }
   std::vector<int> both;
   for (int handle : touching[0]) {
-    if (std::find(touching[1].begin(), touching[1].end(), handle) != touching[1].end()) both.push_back(handle);
+    if (std::find(touching[1].begin(), touching[1].end(), handle) != touching[1].end())
+      both.push_back(handle);
   }
   std::sort(both.begin(), both.end());
   both.erase(std::unique(both.begin(), both.end()), both.end());

@@ -21,8 +21,8 @@
 namespace graspd::sim {
 
 struct HandConfig {
-  Gripper gripper;                 // stroke, finger size, rated force
-  double palm_depth_m = 0.02;      // as the antipodal sampler's default palm
+  Gripper gripper;             // stroke, finger size, rated force
+  double palm_depth_m = 0.02;  // as the antipodal sampler's default palm
   double finger_mass_kg = 0.05;
   double closing_speed_mps = 0.05;  // per finger; an RG2 closes its 110 mm in about 1 s
 };

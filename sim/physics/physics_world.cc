@@ -24,7 +24,8 @@ bool Finite(double v) { return std::isfinite(v); }
 
 btTransform ToBt(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
-  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(Eigen::Vector3d(X.translation())));
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()),
+                     ToBt(Eigen::Vector3d(X.translation())));
 }
 
 Eigen::Isometry3d FromBt(const btTransform& X) {
@@ -83,7 +84,8 @@ PhysicsWorld::PhysicsWorld(PhysicsConfig config) : impl_(std::make_unique<Impl>(
   // Friction along two cached tangent directions per contact: without them a can held by its
   // fingertips above its equator crept down the hull's facets and slipped at any mu (even 1.0;
   // tests/sim/protocol/grasp_execution_test.cc, GraspExecutionYcbTest).
-  w.world->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
+  w.world->getSolverInfo().m_solverMode |=
+      SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
 
   const double h = config.table_half_extent_m;
   w.table.shape = std::make_unique<btBoxShape>(btVector3(h, h, 0.025));
@@ -127,7 +129,8 @@ int PhysicsWorld::AddObject(const ObjectModel& model, const Eigen::Isometry3d& X
     if (shrunk.vertices.size() >= 4) {
       for (int i = 0; i < shrunk.vertices.size(); ++i) hull->addPoint(shrunk.vertices[i], false);
     } else {  // a piece too thin to shrink keeps its points (and its margin)
-      for (std::size_t i = 0; i < coords.size(); i += 3) hull->addPoint(btVector3(coords[i], coords[i + 1], coords[i + 2]), false);
+      for (std::size_t i = 0; i < coords.size(); i += 3)
+        hull->addPoint(btVector3(coords[i], coords[i + 1], coords[i + 2]), false);
     }
     hull->recalcLocalAabb();
     hull->setMargin(w.config.collision_margin_m);
@@ -137,8 +140,8 @@ int PhysicsWorld::AddObject(const ObjectModel& model, const Eigen::Isometry3d& X
   }
   const btTransform X_WB = ToBt(X_WO * model.X_OB);
   object.motion = std::make_unique<btDefaultMotionState>(X_WB);
-  btRigidBody::btRigidBodyConstructionInfo info(model.mass_kg, object.motion.get(), object.shape.get(),
-                                                ToBt(model.principal_inertia_kgm2));
+  btRigidBody::btRigidBodyConstructionInfo info(
+      model.mass_kg, object.motion.get(), object.shape.get(), ToBt(model.principal_inertia_kgm2));
   info.m_friction = w.config.use_urdf_friction ? model.urdf_friction.value_or(w.config.friction)
                                                : w.config.friction;
   object.body = std::make_unique<btRigidBody>(info);
@@ -196,7 +199,8 @@ void PhysicsWorld::ObjectBounds(int handle, Eigen::Vector3d* min_W, Eigen::Vecto
   }
 }
 
-int PhysicsWorld::AddStaticBox(const Eigen::Vector3d& half_extents_m, const Eigen::Isometry3d& X_WB) {
+int PhysicsWorld::AddStaticBox(const Eigen::Vector3d& half_extents_m,
+                               const Eigen::Isometry3d& X_WB) {
   Impl& w = *impl_;
   StaticBox box;
   box.shape = std::make_unique<btBoxShape>(ToBt(half_extents_m));
@@ -249,7 +253,8 @@ bool PhysicsWorld::AtRest() const {
 std::vector<int> PhysicsWorld::RemoveFallenObjects() {
   std::vector<int> fallen;
   for (int handle : ObjectHandles()) {
-    if (impl_->objects.at(handle).body->getWorldTransform().getOrigin().z() < impl_->config.fell_below_z_m) {
+    if (impl_->objects.at(handle).body->getWorldTransform().getOrigin().z() <
+        impl_->config.fell_below_z_m) {
       fallen.push_back(handle);
     }
   }
@@ -275,9 +280,10 @@ double PhysicsWorld::MaxObjectPenetrationM() {
   w.DetectCollisions();
   double deepest = 0.0;
   for (const auto& [handle, object] : w.objects) {
-    deepest = std::max(deepest, PenetrationWith(object.body.get(), w.dispatcher.get(),
-                                                0.0,  // hulls are shrunk by their margin
-                                                [&](const btCollisionObject* b) { return w.HandleOf(b) >= 0; }));
+    deepest = std::max(
+        deepest, PenetrationWith(object.body.get(), w.dispatcher.get(),
+                                 0.0,  // hulls are shrunk by their margin
+                                 [&](const btCollisionObject* b) { return w.HandleOf(b) >= 0; }));
   }
   return deepest;
 }

@@ -20,17 +20,17 @@
 namespace graspd::sim {
 
 struct PhysicsConfig {
-  double friction = 0.5;            // mu of every contact (the default)
-  bool use_urdf_friction = false;   // objects take their URDF value; table and fingers then
-                                    // take the object's (the minimum rule)
+  double friction = 0.5;           // mu of every contact (the default)
+  bool use_urdf_friction = false;  // objects take their URDF value; table and fingers then
+                                   // take the object's (the minimum rule)
   double gravity_mps2 = 9.81;
-  double step_s = 1.0 / 240.0;      // fixed step, 240 Hz
+  double step_s = 1.0 / 240.0;  // fixed step, 240 Hz
   int solver_iterations = 50;
-  double table_half_extent_m = 0.5;  // the table is 1 m x 1 m
+  double table_half_extent_m = 0.5;   // the table is 1 m x 1 m
   double collision_margin_m = 0.001;  // Bullet's default 4 cm would inflate a 2 cm strawberry
   double rest_linear_mps = 0.005;     // "at rest" below these speeds
   double rest_angular_radps = 0.05;
-  double fell_below_z_m = -0.05;      // an object whose centre falls below this left the table
+  double fell_below_z_m = -0.05;  // an object whose centre falls below this left the table
 };
 
 MaybeError ValidatePhysicsConfig(const PhysicsConfig& config);

@@ -22,7 +22,8 @@ MaybeError ValidateRoundConfig(const RoundConfig& c) {
   if (c.scene.object_count < 1 || c.scene.object_count > 50) {
     return InvalidArgument("objects", "must be in [1, 50]");
   }
-  if (c.max_consecutive_failures < 1) return InvalidArgument("max_consecutive_failures", "must be >= 1");
+  if (c.max_consecutive_failures < 1)
+    return InvalidArgument("max_consecutive_failures", "must be >= 1");
   if (c.render_threads < 1) return InvalidArgument("render_threads", "must be >= 1");
   return std::nullopt;
 }
@@ -36,9 +37,9 @@ RenderMesh TableRenderMesh(double half_extent_m) {
   return table;
 }
 
-RoundResult RunClutterRemovalRound(const RoundConfig& config, const std::vector<ObjectModel>& objects,
-                                   std::uint64_t seed, const GraspPlannerFn& planner,
-                                   const AttemptObserver& observer) {
+RoundResult RunClutterRemovalRound(const RoundConfig& config,
+                                   const std::vector<ObjectModel>& objects, std::uint64_t seed,
+                                   const GraspPlannerFn& planner, const AttemptObserver& observer) {
   GRASPD_CHECK_MSG(!ValidateRoundConfig(config), "RoundConfig not validated");
   const auto scene_start = Clock::now();
   RoundResult round;
@@ -56,9 +57,9 @@ RoundResult RunClutterRemovalRound(const RoundConfig& config, const std::vector<
     round.placed.push_back(world.Model(handle).name);
     body_of_handle[handle] = renderer.AddBody(world.Model(handle).visual);
   }
-  const int max_attempts =
-      config.max_attempts > 0 ? config.max_attempts
-                              : static_cast<int>(scene.handles.size()) * (config.max_consecutive_failures + 1);
+  const int max_attempts = config.max_attempts > 0 ? config.max_attempts
+                                                   : static_cast<int>(scene.handles.size()) *
+                                                         (config.max_consecutive_failures + 1);
   int consecutive_failures = 0;
   for (int attempt = 0;; ++attempt) {
     if (world.ObjectHandles().empty()) {
@@ -82,9 +83,9 @@ RoundResult RunClutterRemovalRound(const RoundConfig& config, const std::vector<
       if (present) renderer.SetPose(body, world.ObjectPose(handle));
     }
     const auto render_start = Clock::now();
-    const RenderedFrame frame = renderer.Render(config.camera, round.X_WC, config.noise,
-                                                seed * 1000003u + static_cast<std::uint64_t>(attempt),
-                                                config.render_threads);
+    const RenderedFrame frame = renderer.Render(
+        config.camera, round.X_WC, config.noise,
+        seed * 1000003u + static_cast<std::uint64_t>(attempt), config.render_threads);
     record.render_ms = MsSince(render_start);
     record.answer = planner(PlannerInput{&frame, config.camera, round.X_WC});
     if (!record.answer.has_grasp) {
@@ -94,9 +95,11 @@ RoundResult RunClutterRemovalRound(const RoundConfig& config, const std::vector<
       break;
     }
     const auto physics_start = Clock::now();
-    GraspExecution execution = ExecuteGrasp(world, config.hand, record.answer.X_WG, record.answer.opening_m,
-                                            record.answer.approach, config.protocol);
-    const int named = execution.held_object >= 0 ? execution.held_object : execution.intended_object;
+    GraspExecution execution =
+        ExecuteGrasp(world, config.hand, record.answer.X_WG, record.answer.opening_m,
+                     record.answer.approach, config.protocol);
+    const int named =
+        execution.held_object >= 0 ? execution.held_object : execution.intended_object;
     if (named >= 0) record.object = world.Model(named).name;
     ++round.attempts;
     if (execution.outcome == GraspOutcome::kSuccess) {

@@ -50,20 +50,20 @@ struct RoundConfig {
   PinholeCamera camera;
   SensorNoiseModel noise;
   int max_consecutive_failures = 2;
-  int max_attempts = 0;   // 0: object count + 2 x max_consecutive_failures... see .cc
+  int max_attempts = 0;  // 0: object count + 2 x max_consecutive_failures... see .cc
   int render_threads = 2;
 };
 
 MaybeError ValidateRoundConfig(const RoundConfig& config);
 
 struct AttemptRecord {
-  int attempt = 0;                 // 0-based within the round
+  int attempt = 0;  // 0-based within the round
   PlannerAnswer answer;
   std::optional<GraspExecution> execution;  // absent when the planner gave no grasp
-  std::string object;              // the held object's name, else the intended one's, else ""
+  std::string object;  // the held object's name, else the intended one's, else ""
   double render_ms = 0.0;
-  double physics_wall_s = 0.0;     // wall time of the execution and the settling after it
-  int objects_on_table = 0;        // before the attempt
+  double physics_wall_s = 0.0;  // wall time of the execution and the settling after it
+  int objects_on_table = 0;     // before the attempt
 };
 
 struct RoundResult {
@@ -71,16 +71,19 @@ struct RoundResult {
   Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
   std::vector<std::string> placed;  // object names after settling
   int removed = 0, attempts = 0, successes = 0;
-  std::string end_reason;  // "table empty", "no grasp", "2 failures in a row", "attempt limit", "planner error"
+  std::string end_reason;  // "table empty", "no grasp", "2 failures in a row", "attempt limit",
+                           // "planner error"
   std::vector<AttemptRecord> records;
   double scene_wall_s = 0.0;
 };
 
 // Called after each attempt (for progress and per-attempt output); may be empty.
-using AttemptObserver = std::function<void(const RoundResult&, const AttemptRecord&, const RenderedFrame&)>;
+using AttemptObserver =
+    std::function<void(const RoundResult&, const AttemptRecord&, const RenderedFrame&)>;
 
-RoundResult RunClutterRemovalRound(const RoundConfig& config, const std::vector<ObjectModel>& objects,
-                                   std::uint64_t seed, const GraspPlannerFn& planner,
+RoundResult RunClutterRemovalRound(const RoundConfig& config,
+                                   const std::vector<ObjectModel>& objects, std::uint64_t seed,
+                                   const GraspPlannerFn& planner,
                                    const AttemptObserver& observer = {});
 
 // The renderer's mesh for the table top (the plane z_W = 0 over the physics table).

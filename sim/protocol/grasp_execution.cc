@@ -24,8 +24,8 @@ int NearestObject(PhysicsWorld& world, const Eigen::Vector3d& p_W, double reach_
       double outside = -std::numeric_limits<double>::infinity();
       for (const auto& t : part.triangles) {
         const Eigen::Vector3d a = part.vertices[t[0]].cast<double>();
-        const Eigen::Vector3d n = (part.vertices[t[1]].cast<double>() - a)
-                                      .cross(part.vertices[t[2]].cast<double>() - a);
+        const Eigen::Vector3d n =
+            (part.vertices[t[1]].cast<double>() - a).cross(part.vertices[t[2]].cast<double>() - a);
         if (n.norm() < 1e-12) continue;
         Eigen::Vector3d unit = n.normalized();
         // Faces of a V-HACD piece are not reliably wound: orient each away from the piece's mean.
@@ -55,19 +55,27 @@ std::vector<double> Heights(PhysicsWorld& world) {
 
 const char* GraspOutcomeName(GraspOutcome outcome) {
   switch (outcome) {
-    case GraspOutcome::kSuccess: return "success";
-    case GraspOutcome::kCollisionAtPreGrasp: return "collision at pre-grasp";
-    case GraspOutcome::kCollisionOnApproach: return "collision on approach";
-    case GraspOutcome::kNothingBetweenFingers: return "nothing between the fingers";
-    case GraspOutcome::kSlippedDuringLift: return "slipped during lift";
-    case GraspOutcome::kDroppedDuringHold: return "dropped during hold";
-    case GraspOutcome::kAnotherObjectLifted: return "another object lifted";
+    case GraspOutcome::kSuccess:
+      return "success";
+    case GraspOutcome::kCollisionAtPreGrasp:
+      return "collision at pre-grasp";
+    case GraspOutcome::kCollisionOnApproach:
+      return "collision on approach";
+    case GraspOutcome::kNothingBetweenFingers:
+      return "nothing between the fingers";
+    case GraspOutcome::kSlippedDuringLift:
+      return "slipped during lift";
+    case GraspOutcome::kDroppedDuringHold:
+      return "dropped during hold";
+    case GraspOutcome::kAnotherObjectLifted:
+      return "another object lifted";
   }
   return "unknown";
 }
 
-GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand_config, const Eigen::Isometry3d& X_WG,
-                            double opening_m, ApproachKind approach, const ExecutionProtocol& protocol) {
+GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand_config,
+                            const Eigen::Isometry3d& X_WG, double opening_m, ApproachKind approach,
+                            const ExecutionProtocol& protocol) {
   GraspExecution result;
   const double start_s = world.time_s();
   ParallelJawHand hand(world, hand_config);
@@ -82,7 +90,8 @@ GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand_config, 
     result.outcome = GraspOutcome::kCollisionAtPreGrasp;
     return result;
   }
-  const int steps = static_cast<int>(std::ceil(protocol.pregrasp_distance_m / protocol.approach_step_m));
+  const int steps =
+      static_cast<int>(std::ceil(protocol.pregrasp_distance_m / protocol.approach_step_m));
   for (int i = 1; i <= steps; ++i) {
     Eigen::Isometry3d X = X_WPre;
     X.translation() += z_W * (protocol.pregrasp_distance_m * i / steps);
@@ -106,8 +115,8 @@ GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand_config, 
 
   const std::vector<int> handles = world.ObjectHandles();
   const std::vector<double> z_before = Heights(world);
-  const Eigen::Vector3d lift_W =
-      result.top_grasp ? Eigen::Vector3d(-protocol.lift_distance_m * z_W) : Eigen::Vector3d(0, 0, protocol.lift_distance_m);
+  const Eigen::Vector3d lift_W = result.top_grasp ? Eigen::Vector3d(-protocol.lift_distance_m * z_W)
+                                                  : Eigen::Vector3d(0, 0, protocol.lift_distance_m);
   hand.MoveBy(lift_W, protocol.lift_speed_mps);
   if (fully_closed() || hand.ObjectsBetweenFingers().empty()) {
     result.outcome = GraspOutcome::kSlippedDuringLift;
@@ -129,7 +138,8 @@ GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand_config, 
   }
   result.held_object = held.front();
   const bool intended_held = held.size() == 1 && held.front() == result.intended_object;
-  result.outcome = intended_held && lifted <= 1 ? GraspOutcome::kSuccess : GraspOutcome::kAnotherObjectLifted;
+  result.outcome =
+      intended_held && lifted <= 1 ? GraspOutcome::kSuccess : GraspOutcome::kAnotherObjectLifted;
   return result;
 }
 

@@ -62,8 +62,8 @@ struct GraspExecution {
 };
 
 // `approach` decides the lift direction (kTop: back along -z; kSide: straight up).
-GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand, const Eigen::Isometry3d& X_WG,
-                            double opening_m, ApproachKind approach,
+GraspExecution ExecuteGrasp(PhysicsWorld& world, const HandConfig& hand,
+                            const Eigen::Isometry3d& X_WG, double opening_m, ApproachKind approach,
                             const ExecutionProtocol& protocol = {});
 
 }  // namespace graspd::sim

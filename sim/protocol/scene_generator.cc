@@ -32,7 +32,8 @@ Eigen::Isometry3d PoseAbove(const ObjectModel& model, const Eigen::Matrix3d& R, 
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
   X_WO.linear() = R;
   const Eigen::Vector3d com_offset = R * model.X_OB.translation();
-  X_WO.translation() = Eigen::Vector3d(x - com_offset.x(), y - com_offset.y(), z_bottom - LowestZ(model, R));
+  X_WO.translation() =
+      Eigen::Vector3d(x - com_offset.x(), y - com_offset.y(), z_bottom - LowestZ(model, R));
   return X_WO;
 }
 
@@ -56,8 +57,9 @@ void PlacePile(PhysicsWorld& world, const std::vector<ObjectModel>& objects, con
     Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
     X_WB.translation() = along_x ? Eigen::Vector3d(sign * (half + wall), 0, height / 2)
                                  : Eigen::Vector3d(0, sign * (half + wall), height / 2);
-    const Eigen::Vector3d half_extents =
-        along_x ? Eigen::Vector3d(wall, half + 2 * wall, height / 2) : Eigen::Vector3d(half + 2 * wall, wall, height / 2);
+    const Eigen::Vector3d half_extents = along_x
+                                             ? Eigen::Vector3d(wall, half + 2 * wall, height / 2)
+                                             : Eigen::Vector3d(half + 2 * wall, wall, height / 2);
     walls.push_back(world.AddStaticBox(half_extents, X_WB));
   }
   for (int i = 0; i < c.object_count; ++i) {
@@ -78,9 +80,9 @@ void PlacePacked(PhysicsWorld& world, const std::vector<ObjectModel>& objects, c
   for (int i = 0; i < c.object_count; ++i) {
     const ObjectModel& model = Pick(objects, rng);
     for (int attempt = 0; attempt < 50; ++attempt) {
-      const Eigen::Matrix3d R =
-          Eigen::AngleAxisd(Uniform(rng, -std::numbers::pi, std::numbers::pi), Eigen::Vector3d::UnitZ())
-              .toRotationMatrix();
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(Uniform(rng, -std::numbers::pi, std::numbers::pi),
+                                                  Eigen::Vector3d::UnitZ())
+                                    .toRotationMatrix();
       const double x = Uniform(rng, -half, half), y = Uniform(rng, -half, half);
       const int handle = world.AddObject(model, PoseAbove(model, R, x, y, 0.002));
       // No initial contact with anything but the table (the object starts 2 mm above it).
@@ -101,9 +103,12 @@ Result<SceneKind> ParseSceneKind(const std::string& name) {
 
 const char* SceneKindName(SceneKind kind) {
   switch (kind) {
-    case SceneKind::kSingle: return "single";
-    case SceneKind::kPile: return "pile";
-    case SceneKind::kPacked: return "packed";
+    case SceneKind::kSingle:
+      return "single";
+    case SceneKind::kPile:
+      return "pile";
+    case SceneKind::kPacked:
+      return "packed";
   }
   return "unknown";
 }
@@ -112,7 +117,8 @@ Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
   const double u1 = Uniform(rng, 0, 1), u2 = Uniform(rng, 0, 2 * std::numbers::pi),
                u3 = Uniform(rng, 0, 2 * std::numbers::pi);
   const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
-  return Eigen::Quaterniond(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)).normalized();
+  return Eigen::Quaterniond(a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3))
+      .normalized();
 }
 
 PlacedScene GenerateScene(PhysicsWorld& world, const std::vector<ObjectModel>& objects,
@@ -123,11 +129,16 @@ PlacedScene GenerateScene(PhysicsWorld& world, const std::vector<ObjectModel>& o
     case SceneKind::kSingle: {
       const ObjectModel& model = Pick(objects, rng);
       const Eigen::Matrix3d R = RandomRotation(rng).toRotationMatrix();
-      world.AddObject(model, PoseAbove(model, R, Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05), 0.01));
+      world.AddObject(
+          model, PoseAbove(model, R, Uniform(rng, -0.05, 0.05), Uniform(rng, -0.05, 0.05), 0.01));
       break;
     }
-    case SceneKind::kPile: PlacePile(world, objects, config, rng); break;
-    case SceneKind::kPacked: PlacePacked(world, objects, config, rng); break;
+    case SceneKind::kPile:
+      PlacePile(world, objects, config, rng);
+      break;
+    case SceneKind::kPacked:
+      PlacePacked(world, objects, config, rng);
+      break;
   }
   world.Settle(config.settle_max_s);
   PlacedScene scene;
@@ -137,7 +148,8 @@ PlacedScene GenerateScene(PhysicsWorld& world, const std::vector<ObjectModel>& o
 }
 
 MaybeError ValidateCameraSampling(const CameraSampling& c) {
-  if (!(c.min_distance_m > 0.05) || !(c.max_distance_m >= c.min_distance_m) || !std::isfinite(c.max_distance_m)) {
+  if (!(c.min_distance_m > 0.05) || !(c.max_distance_m >= c.min_distance_m) ||
+      !std::isfinite(c.max_distance_m)) {
     return InvalidArgument("camera.distance_m", "needs 0.05 < min <= max, finite");
   }
   if (!(c.min_polar_deg >= 0) || !(c.max_polar_deg >= c.min_polar_deg) || !(c.max_polar_deg < 89)) {
@@ -150,8 +162,8 @@ Eigen::Isometry3d SampleCameraPose(const CameraSampling& s, std::mt19937_64& rng
   const double r = Uniform(rng, s.min_distance_m, s.max_distance_m);
   const double polar = Uniform(rng, s.min_polar_deg, s.max_polar_deg) * std::numbers::pi / 180;
   const double azimuth = Uniform(rng, -std::numbers::pi, std::numbers::pi);
-  const Eigen::Vector3d eye(r * std::sin(polar) * std::cos(azimuth), r * std::sin(polar) * std::sin(azimuth),
-                            r * std::cos(polar));
+  const Eigen::Vector3d eye(r * std::sin(polar) * std::cos(azimuth),
+                            r * std::sin(polar) * std::sin(azimuth), r * std::cos(polar));
   // Image "up" points away from the camera's side of the table; well defined even straight above.
   const Eigen::Vector3d up(-std::cos(azimuth), -std::sin(azimuth), 0);
   return LookAt(eye, Eigen::Vector3d::Zero(), up);

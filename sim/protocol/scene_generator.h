@@ -31,9 +31,9 @@ const char* SceneKindName(SceneKind kind);
 
 struct SceneConfig {
   SceneKind kind = SceneKind::kSingle;
-  int object_count = 5;         // pile / packed; single uses 1
-  double box_size_m = 0.30;     // the pile's box and the packed scene's square
-  double settle_max_s = 6.0;    // simulated
+  int object_count = 5;       // pile / packed; single uses 1
+  double box_size_m = 0.30;   // the pile's box and the packed scene's square
+  double settle_max_s = 6.0;  // simulated
 };
 
 struct PlacedScene {

@@ -2,6 +2,7 @@ add_subdirectory(render)
 add_subdirectory(objects)
 add_subdirectory(physics)
 add_subdirectory(protocol)
+add_subdirectory(bench_tool)
 
 # The physics benchmark end to end through a real graspd (scripts/sim_bench_smoke.sh).
 if(TARGET graspd AND TARGET graspd-sim-bench)

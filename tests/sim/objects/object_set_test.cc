@@ -56,10 +56,12 @@ TEST(UrdfFieldsTest, ReadsMassFrictionAndMeshes) {
 }
 
 TEST(UrdfFieldsTest, NamesTheBadField) {
-  const auto no_mass = ParseUrdfFields("<robot><collision><mesh filename=\"c.obj\"/></collision></robot>", "m.urdf");
+  const auto no_mass =
+      ParseUrdfFields("<robot><collision><mesh filename=\"c.obj\"/></collision></robot>", "m.urdf");
   ASSERT_FALSE(no_mass.ok());
   EXPECT_EQ(no_mass.error().field, "m.urdf.mass");
-  const auto bad = ParseUrdfFields("<mass value=\"-1\"/><collision><mesh filename=\"c.obj\"/></collision>", "m.urdf");
+  const auto bad = ParseUrdfFields(
+      "<mass value=\"-1\"/><collision><mesh filename=\"c.obj\"/></collision>", "m.urdf");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().field, "m.urdf.mass");
   const auto no_collision = ParseUrdfFields("<mass value=\"1\"/>", "m.urdf");
@@ -85,12 +87,14 @@ TEST(ObjectSetTest, LoadsTheTwelveYcbObjects) {
     EXPECT_TRUE((o.X_OB.translation().array() <= o.bounds_max_O.array()).all()) << o.name;
   }
   const auto by_name = [&](const std::string& n) {
-    return *std::find_if(set.value().begin(), set.value().end(), [&](const ObjectModel& o) { return o.name == n; });
+    return *std::find_if(set.value().begin(), set.value().end(),
+                         [&](const ObjectModel& o) { return o.name == n; });
   };
   EXPECT_EQ(by_name("YcbMediumClamp").collision_parts.size(), 33u);  // V-HACD pieces, split apart
   EXPECT_DOUBLE_EQ(by_name("YcbPowerDrill").mass_kg, 0.895);
   EXPECT_TRUE(by_name("YcbBanana").visual.texture != nullptr);  // the one texture upstream ships
-  EXPECT_EQ(by_name("YcbBanana").visual.corner_uv.size(), by_name("YcbBanana").visual.mesh.triangles.size() * 3);
+  EXPECT_EQ(by_name("YcbBanana").visual.corner_uv.size(),
+            by_name("YcbBanana").visual.mesh.triangles.size() * 3);
   EXPECT_TRUE(by_name("YcbTomatoSoupCan").has_visual_mesh);
   EXPECT_FALSE(by_name("YcbPear").has_visual_mesh);
 }

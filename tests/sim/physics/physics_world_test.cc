@@ -47,7 +47,8 @@ TEST(PhysicsWorldTest, RestsOnTheTableTopAndReportsTightBounds) {
 TEST(PhysicsWorldTest, AnObjectOffTheTableIsRemoved) {
   PhysicsWorld world(PhysicsConfig{});
   const ObjectModel box = testing::BoxObject(0.04, 0.04, 0.04, 0.1);
-  world.AddObject(box, Eigen::Isometry3d(Eigen::Translation3d(0.7, 0, 0.05)));  // beyond the 0.5 m edge
+  world.AddObject(box,
+                  Eigen::Isometry3d(Eigen::Translation3d(0.7, 0, 0.05)));  // beyond the 0.5 m edge
   const int kept = world.AddObject(box, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.001)));
   world.Settle(2.0);
   EXPECT_EQ(world.ObjectHandles(), std::vector<int>{kept});

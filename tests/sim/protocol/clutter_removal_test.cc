@@ -22,7 +22,8 @@ PlannerAnswer TopOfTheFrame(const PlannerInput& in) {
     for (int u = 0; u < f.width_px; ++u) {
       const float z = f.depth_m[static_cast<std::size_t>(v * f.width_px + u)];
       if (!std::isfinite(z)) continue;
-      const Eigen::Vector3d p_C((u - in.camera.cx_px) * z / in.camera.fx_px, (v - in.camera.cy_px) * z / in.camera.fy_px, z);
+      const Eigen::Vector3d p_C((u - in.camera.cx_px) * z / in.camera.fx_px,
+                                (v - in.camera.cy_px) * z / in.camera.fy_px, z);
       const Eigen::Vector3d p = in.X_WC * p_C;
       if (p.z() > 0.005) p_W.push_back(p);
     }
@@ -104,7 +105,8 @@ TEST_F(ClutterRemovalTest, TwoFailuresInARowEndTheRound) {
   const RoundResult r = RunClutterRemovalRound(config_, objects_, 4, [](const PlannerInput&) {
     PlannerAnswer a;  // a top grasp 40 cm above the table: closes on air
     a.has_grasp = true;
-    a.X_WG.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    a.X_WG.linear() =
+        Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     a.X_WG.translation() = Eigen::Vector3d(0, 0, 0.4);
     a.opening_m = 0.08;
     return a;
@@ -112,7 +114,8 @@ TEST_F(ClutterRemovalTest, TwoFailuresInARowEndTheRound) {
   EXPECT_EQ(r.end_reason, "2 failures in a row");
   EXPECT_EQ(r.attempts, 2);
   EXPECT_EQ(r.successes, 0);
-  for (const auto& rec : r.records) EXPECT_EQ(rec.execution->outcome, GraspOutcome::kNothingBetweenFingers);
+  for (const auto& rec : r.records)
+    EXPECT_EQ(rec.execution->outcome, GraspOutcome::kNothingBetweenFingers);
 }
 
 TEST_F(ClutterRemovalTest, TheSameSeedGivesTheSameRound) {

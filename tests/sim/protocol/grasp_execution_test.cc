@@ -21,7 +21,8 @@ class BoxGraspTest : public ::testing::Test {
   // Top-down grasp: approach -z_W, closing along x_W (the box's 5 cm side), centre at height z.
   static Eigen::Isometry3d TopGrasp(double z) {
     Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-    X_WG.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_WG.linear() =
+        Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     X_WG.translation() = Eigen::Vector3d(0, 0, z);
     return X_WG;
   }
@@ -45,7 +46,7 @@ TEST_F(BoxGraspTest, ACentredGraspAcrossTheNarrowSideLiftsIt) {
   EXPECT_EQ(e.intended_object, handle_);
   EXPECT_NEAR(e.closed_opening_m, 0.05, 0.004);  // the fingers stopped on the box, not inside it
   EXPECT_GT(world_.ObjectPose(handle_).translation().z(), 0.08);  // up by the 10 cm lift
-  EXPECT_GT(e.simulated_s, 2.0);  // close + 1 s lift + 1 s hold
+  EXPECT_GT(e.simulated_s, 2.0);                                  // close + 1 s lift + 1 s hold
 }
 
 TEST_F(BoxGraspTest, AShallowGraspNearTheTopStillHolds) {
@@ -53,7 +54,8 @@ TEST_F(BoxGraspTest, AShallowGraspNearTheTopStillHolds) {
   // and 2 x 0.5 x 40 N is 20 times the box's weight.
   for (double z : {0.052, 0.045}) {
     const GraspExecution e = ExecuteGrasp(world_, hand_, TopGrasp(z), 0.07, ApproachKind::kTop);
-    EXPECT_EQ(e.outcome, GraspOutcome::kSuccess) << z << " " << GraspOutcomeName(e.outcome) << " closed " << e.closed_opening_m;
+    EXPECT_EQ(e.outcome, GraspOutcome::kSuccess)
+        << z << " " << GraspOutcomeName(e.outcome) << " closed " << e.closed_opening_m;
     world_.Settle(3.0);
   }
 }
@@ -65,14 +67,16 @@ TEST_F(BoxGraspTest, AnOpeningNarrowerThanTheBoxCollidesOnApproach) {
 }
 
 TEST_F(BoxGraspTest, AGraspAboveTheObjectHasNothingBetweenTheFingers) {
-  const GraspExecution e = ExecuteGrasp(world_, hand_, TopGrasp(0.06 + 0.05), 0.07, ApproachKind::kTop);
+  const GraspExecution e =
+      ExecuteGrasp(world_, hand_, TopGrasp(0.06 + 0.05), 0.07, ApproachKind::kTop);
   EXPECT_EQ(e.outcome, GraspOutcome::kNothingBetweenFingers) << GraspOutcomeName(e.outcome);
   EXPECT_LT(e.closed_opening_m, 0.002);
 }
 
 TEST_F(BoxGraspTest, AGraspReachingBelowTheTableFailsBeforeClosing) {
   const GraspExecution e = ExecuteGrasp(world_, hand_, TopGrasp(-0.01), 0.07, ApproachKind::kTop);
-  EXPECT_TRUE(e.outcome == GraspOutcome::kCollisionOnApproach || e.outcome == GraspOutcome::kCollisionAtPreGrasp)
+  EXPECT_TRUE(e.outcome == GraspOutcome::kCollisionOnApproach ||
+              e.outcome == GraspOutcome::kCollisionAtPreGrasp)
       << GraspOutcomeName(e.outcome);
 }
 
@@ -109,10 +113,13 @@ TEST(GraspExecutionYawTest, ACentredGraspLiftsTheBoxAtAnyYaw) {
     const int handle = world.AddObject(box, X_WO);
     world.Settle(2.0);
     Eigen::Isometry3d X_WG = X_WO;
-    X_WG.linear() = X_WO.linear() * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_WG.linear() =
+        X_WO.linear() *
+        Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     X_WG.translation().z() = 0.035;
     const GraspExecution e = ExecuteGrasp(world, HandConfig{}, X_WG, 0.07, ApproachKind::kTop);
-    EXPECT_EQ(e.outcome, GraspOutcome::kSuccess) << "yaw " << yaw << ": " << GraspOutcomeName(e.outcome);
+    EXPECT_EQ(e.outcome, GraspOutcome::kSuccess)
+        << "yaw " << yaw << ": " << GraspOutcomeName(e.outcome);
     EXPECT_NEAR(e.closed_opening_m, 0.05, 0.004) << "yaw " << yaw;
     EXPECT_GT(world.ObjectPose(handle).translation().z(), 0.08) << "yaw " << yaw;
   }
@@ -130,7 +137,8 @@ TEST(GraspExecutionFrictionTest, AHeavyBoxSlipsWhenFrictionCannotHoldIt) {
   X_WG.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
   X_WG.translation() = Eigen::Vector3d(0, 0, 0.035);
   const GraspExecution e = ExecuteGrasp(world, HandConfig{}, X_WG, 0.07, ApproachKind::kTop);
-  EXPECT_TRUE(e.outcome == GraspOutcome::kSlippedDuringLift || e.outcome == GraspOutcome::kDroppedDuringHold)
+  EXPECT_TRUE(e.outcome == GraspOutcome::kSlippedDuringLift ||
+              e.outcome == GraspOutcome::kDroppedDuringHold)
       << GraspOutcomeName(e.outcome);
   EXPECT_LT(world.ObjectPose(handle).translation().z(), 0.05);
 }
@@ -144,18 +152,21 @@ TEST(GraspExecutionYcbTest, AChipsCanHeldByItsFingertipsAboveTheEquatorHolds) {
   GRASPD_REQUIRE_DATA(folder);
   auto can = LoadObjectFolder(folder.string());
   ASSERT_TRUE(can.ok()) << can.error().ToString();
-  for (const auto& [above_m, expected] : {std::pair{0.0, GraspOutcome::kSuccess}, {0.01, GraspOutcome::kSuccess},
+  for (const auto& [above_m, expected] : {std::pair{0.0, GraspOutcome::kSuccess},
+                                          {0.01, GraspOutcome::kSuccess},
                                           {-0.01, GraspOutcome::kCollisionOnApproach}}) {
     PhysicsWorld world(PhysicsConfig{});
     Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
-    X_WO.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    X_WO.linear() =
+        Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
     X_WO.translation() = Eigen::Vector3d(0, 0.12, 0.05);
     const int h = world.AddObject(can.value(), X_WO);
     world.Settle(3.0);
     Eigen::Vector3d lo, hi;
     world.ObjectBounds(h, &lo, &hi);
     Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
-    X_WG.linear() = Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    X_WG.linear() =
+        Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
     X_WG.translation() = (lo + hi) / 2 + Eigen::Vector3d(0, 0, above_m);
     const GraspExecution e = ExecuteGrasp(world, HandConfig{}, X_WG, 0.1, ApproachKind::kTop);
     EXPECT_EQ(e.outcome, expected) << above_m << ": " << GraspOutcomeName(e.outcome);
@@ -164,7 +175,8 @@ TEST(GraspExecutionYcbTest, AChipsCanHeldByItsFingertipsAboveTheEquatorHolds) {
 
 TEST(GraspExecutionTest, OutcomeNamesAreTheIssuesWords) {
   EXPECT_STREQ(GraspOutcomeName(GraspOutcome::kCollisionAtPreGrasp), "collision at pre-grasp");
-  EXPECT_STREQ(GraspOutcomeName(GraspOutcome::kNothingBetweenFingers), "nothing between the fingers");
+  EXPECT_STREQ(GraspOutcomeName(GraspOutcome::kNothingBetweenFingers),
+               "nothing between the fingers");
   EXPECT_STREQ(GraspOutcomeName(GraspOutcome::kAnotherObjectLifted), "another object lifted");
 }
 

@@ -19,7 +19,8 @@ inline TriangleMesh BoxMesh(double sx, double sy, double sz, double z0 = 0.0) {
   return m;
 }
 
-inline ObjectModel BoxObject(double sx, double sy, double sz, double mass_kg, const std::string& name = "box") {
+inline ObjectModel BoxObject(double sx, double sy, double sz, double mass_kg,
+                             const std::string& name = "box") {
   auto model = ObjectModelFromParts(name, mass_kg, {BoxMesh(sx, sy, sz)});
   GRASPD_CHECK(model.ok());
   return std::move(model).value();
