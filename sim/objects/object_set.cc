@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include <Eigen/Eigenvalues>
 
+#include "sim/objects/file_bytes.h"
 #include "sim/objects/mass_properties.h"
 #include "sim/objects/urdf_fields.h"
 #include "sim/objects/visual_obj.h"
@@ -16,14 +15,6 @@ namespace graspd::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::optional<std::string> ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A distinct, stable colour per object name for meshes without a material (so the objects of a
 // pile differ in the RGB image, as real ones do).
@@ -119,13 +110,13 @@ Result<ObjectModel> ObjectModelFromParts(std::string name, double mass_kg,
 Result<ObjectModel> LoadObjectFolder(const std::string& folder) {
   const fs::path dir(folder);
   const fs::path urdf_path = dir / "model.urdf";
-  const auto urdf_text = ReadText(urdf_path);
+  const auto urdf_text = ReadFileBytes(urdf_path);
   if (!urdf_text) return InvalidArgument(urdf_path.string(), "cannot read the object's URDF");
   auto fields = ParseUrdfFields(*urdf_text, urdf_path.string());
   if (!fields) return fields.error();
 
   const fs::path collision_path = dir / fields.value().collision_mesh;
-  const auto collision_bytes = ReadText(collision_path);
+  const auto collision_bytes = ReadFileBytes(collision_path);
   if (!collision_bytes)
     return InvalidArgument(collision_path.string(), "cannot read the collision mesh");
   auto format = MeshFormatFromPath(collision_path.string());

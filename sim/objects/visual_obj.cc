@@ -9,16 +9,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/objects/file_bytes.h"
+
 namespace graspd::sim {
 namespace {
-
-std::optional<std::string> ReadWhole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Material {
   std::optional<Eigen::Vector3f> kd;
@@ -111,7 +105,7 @@ bool ReadCornerUv(std::string_view text, const TriangleMesh& mesh,
 }  // namespace
 
 Result<RenderMesh> LoadVisualObj(const std::string& obj_path, const Eigen::Vector3f& fallback_rgb) {
-  const auto bytes = ReadWhole(obj_path);
+  const auto bytes = ReadFileBytes(obj_path);
   if (!bytes) return InvalidArgument(obj_path, "cannot read the visual mesh");
   auto mesh = ReadMesh(*bytes, MeshFormat::kObj, obj_path);
   if (!mesh) return mesh.error();

@@ -18,6 +18,12 @@ enum CollisionGroup : int {
   kGroupHand = 1 << 2,
 };
 
+// Friction of the table, walls and fingers: the benchmark's mu, or with per-object URDF values a
+// value above any of them, so the minimum rule gives each contact its object's value.
+inline double HandAndStaticFriction(const PhysicsConfig& c) {
+  return c.use_urdf_friction ? 10.0 : c.friction;
+}
+
 inline btVector3 ToBt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 inline Eigen::Vector3d FromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btTransform ToBt(const Eigen::Isometry3d& X);

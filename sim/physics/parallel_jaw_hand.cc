@@ -64,7 +64,7 @@ ParallelJawHand::ParallelJawHand(PhysicsWorld& world, HandConfig config)
   h.config = config;
   const Gripper& g = config.gripper;
   const double margin = h.world->config.collision_margin_m;
-  const double friction = h.world->config.use_urdf_friction ? 10.0 : h.world->config.friction;
+  const double friction = HandAndStaticFriction(h.world->config);
   const double palm_depth = std::max(config.palm_depth_m, 0.002);
   h.X_GP.translation() = Eigen::Vector3d(0, 0, -g.finger_depth_m - palm_depth / 2);
   h.palm_shape = std::make_unique<btBoxShape>(

@@ -20,6 +20,22 @@ btScalar MinimumFriction(const btCollisionObject* a, const btCollisionObject* b)
 
 bool Finite(double v) { return std::isfinite(v); }
 
+// A static box (the table, a pile's wall). Its margin lies inside a btBoxShape, so the faces stay
+// where the half extents put them (the table top at z = 0).
+StaticBox MakeStaticBox(const PhysicsConfig& config, const Eigen::Vector3d& half_extents_m,
+                        const Eigen::Isometry3d& X_WB, int user_index) {
+  StaticBox box;
+  box.shape = std::make_unique<btBoxShape>(ToBt(half_extents_m));
+  box.shape->setMargin(config.collision_margin_m);
+  box.shape->initializePolyhedralFeatures();
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, box.shape.get());
+  info.m_startWorldTransform = ToBt(X_WB);
+  info.m_friction = HandAndStaticFriction(config);
+  box.body = std::make_unique<btRigidBody>(info);
+  box.body->setUserIndex(user_index);
+  return box;
+}
+
 }  // namespace
 
 btTransform ToBt(const Eigen::Isometry3d& X) {
@@ -88,14 +104,8 @@ PhysicsWorld::PhysicsWorld(PhysicsConfig config) : impl_(std::make_unique<Impl>(
       SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_ENABLE_FRICTION_DIRECTION_CACHING;
 
   const double h = config.table_half_extent_m;
-  w.table.shape = std::make_unique<btBoxShape>(btVector3(h, h, 0.025));
-  w.table.shape->setMargin(config.collision_margin_m);  // inside the box: the top stays at z = 0
-  w.table.shape->initializePolyhedralFeatures();
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, w.table.shape.get());
-  info.m_startWorldTransform.setOrigin(btVector3(0, 0, -0.025));
-  info.m_friction = config.use_urdf_friction ? 10.0 : config.friction;
-  w.table.body = std::make_unique<btRigidBody>(info);
-  w.table.body->setUserIndex(-1);
+  w.table = MakeStaticBox(config, Eigen::Vector3d(h, h, 0.025),
+                          Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.025)), -1);
   w.world->addRigidBody(w.table.body.get(), kGroupStatic, kGroupObject | kGroupHand);
 }
 
@@ -202,15 +212,7 @@ void PhysicsWorld::ObjectBounds(int handle, Eigen::Vector3d* min_W, Eigen::Vecto
 int PhysicsWorld::AddStaticBox(const Eigen::Vector3d& half_extents_m,
                                const Eigen::Isometry3d& X_WB) {
   Impl& w = *impl_;
-  StaticBox box;
-  box.shape = std::make_unique<btBoxShape>(ToBt(half_extents_m));
-  box.shape->setMargin(w.config.collision_margin_m);
-  box.shape->initializePolyhedralFeatures();
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, box.shape.get());
-  info.m_startWorldTransform = ToBt(X_WB);
-  info.m_friction = w.config.use_urdf_friction ? 10.0 : w.config.friction;
-  box.body = std::make_unique<btRigidBody>(info);
-  box.body->setUserIndex(-2);
+  StaticBox box = MakeStaticBox(w.config, half_extents_m, X_WB, -2);
   w.world->addRigidBody(box.body.get(), kGroupStatic, kGroupObject | kGroupHand);
   const int handle = w.next_handle++;
   w.boxes.emplace(handle, std::move(box));
