@@ -86,7 +86,8 @@ for planner in ["box", "antipodal", "auto", "generative"]:
         attempts, summary = load(work / f"{planner}.{scene}.jsonl")
         name = f"{planner}/{scene}"
         for a in attempts:
-            for key in ["scene", "seed", "round", "attempt", "planner", "outcome", "reason", "plan_ms"]:
+            for key in ["scene", "seed", "round", "attempt", "planner", "outcome", "reason", "plan_ms",
+                        "camera_W"]:
                 assert key in a, f"{name}: attempt without {key}: {a}"
             assert a["planner"] == planner and a["scene"] == scene, f"{name}: {a}"
             if a["outcome"] == "failure":

@@ -89,6 +89,17 @@ Result<BenchPlan> PlanBench(const BenchOptions& o) {
   plan.round.physics.use_urdf_friction = o.urdf_friction;
   plan.round.noise.ideal = o.ideal_sensor;
   plan.round.render_threads = o.render_threads;
+  if (o.camera_distance_m.size() != 2 || o.camera_polar_deg.size() != 2) {
+    return InvalidArgument(
+        o.camera_distance_m.size() != 2 ? "--camera-distance-m" : "--camera-polar-deg",
+        "needs two values: min,max");
+  }
+  plan.round.camera_sampling = {o.camera_distance_m[0], o.camera_distance_m[1],
+                                o.camera_polar_deg[0], o.camera_polar_deg[1]};
+  if (auto e = ValidateCameraSampling(plan.round.camera_sampling)) {
+    return InvalidArgument(
+        e->field == "camera.distance_m" ? "--camera-distance-m" : "--camera-polar-deg", e->message);
+  }
   if (auto e = ValidateRoundConfig(plan.round)) return *e;
   return plan;
 }

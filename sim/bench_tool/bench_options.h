@@ -3,6 +3,7 @@
 // naming the flag and nothing is simulated.
 
 #include <string>
+#include <vector>
 
 #include "core/common/result.h"
 #include "sim/bench_tool/service_planner.h"
@@ -26,6 +27,9 @@ struct BenchOptions {
   bool urdf_friction = false;
   bool ideal_sensor = false;
   int render_threads = 2;
+  // The round's camera on the hemisphere above the table centre (sim/protocol/scene_generator.h).
+  std::vector<double> camera_distance_m{0.5, 0.8};  // min, max
+  std::vector<double> camera_polar_deg{0.0, 45.0};  // min, max, from the table's normal
 };
 
 // The gripper graspd plans with and the simulated hand uses, by name: onrobot_rg2 (default),

@@ -34,6 +34,7 @@ nlohmann::json AttemptJson(const BenchIdentity& id, const RoundResult& round, in
                          {"attempt", record.attempt},
                          {"planner", id.planner},
                          {"input", id.input},
+                         {"camera_W", PoseJson(round.X_WC)},
                          {"objects_on_table", record.objects_on_table},
                          {"object", record.object}};
   if (!record.answer.has_grasp) {

@@ -60,6 +60,16 @@ int main(int argc, char** argv) {
   app.add_flag("--ideal-sensor", o.ideal_sensor, "exact depth, no noise or dropouts (debugging)");
   app.add_option("--render-threads", o.render_threads, "threads of the ray caster")
       ->capture_default_str();
+  app.add_option("--camera-distance-m", o.camera_distance_m,
+                 "min,max distance of the camera from the table centre")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
+  app.add_option("--camera-polar-deg", o.camera_polar_deg,
+                 "min,max angle of the camera from the table's normal")
+      ->delimiter(',')
+      ->expected(2)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   auto plan = PlanBench(o);

@@ -50,7 +50,8 @@ struct RoundConfig {
   PinholeCamera camera;
   SensorNoiseModel noise;
   int max_consecutive_failures = 2;
-  int max_attempts = 0;  // 0: object count + 2 x max_consecutive_failures... see .cc
+  // A safety net only: 0 means 3 per placed object, more than the failure rule ever allows.
+  int max_attempts = 0;
   int render_threads = 2;
 };
 

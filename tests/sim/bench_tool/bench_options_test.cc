@@ -45,6 +45,21 @@ TEST(BenchOptionsTest, BadValuesNameTheirFlag) {
   EXPECT_EQ(field_of(o), "--gripper");
 }
 
+TEST(BenchOptionsTest, CameraRangesAreCheckedAndUsed) {
+  BenchOptions o;
+  o.camera_distance_m = {0.6, 0.7};
+  o.camera_polar_deg = {10, 20};
+  const auto plan = PlanBench(o);
+  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+  EXPECT_DOUBLE_EQ(plan.value().round.camera_sampling.min_distance_m, 0.6);
+  EXPECT_DOUBLE_EQ(plan.value().round.camera_sampling.max_polar_deg, 20);
+  o.camera_distance_m = {0.9, 0.7};
+  EXPECT_EQ(PlanBench(o).error().field, "--camera-distance-m");
+  o.camera_distance_m = {0.6, 0.7};
+  o.camera_polar_deg = {0, 95};
+  EXPECT_EQ(PlanBench(o).error().field, "--camera-polar-deg");
+}
+
 TEST(BenchOptionsTest, GrippersByName) {
   EXPECT_DOUBLE_EQ(GripperByName("robotiq_2f85").value().max_opening_m, 0.085);
   EXPECT_DOUBLE_EQ(GripperByName("onrobot_rg6").value().max_force_n, 120.0);

@@ -69,6 +69,7 @@ TEST(BenchReportTest, AttemptLinesCarryOutcomeAndReason) {
   EXPECT_EQ(line["seed"], 42u);
   EXPECT_EQ(line["round"], 3);
   EXPECT_TRUE(line.contains("grasp_W"));
+  EXPECT_TRUE(line.contains("camera_W"));  // the round's camera pose comes with every attempt
   AttemptRecord none;
   none.answer.reason = "no object";
   EXPECT_EQ(AttemptJson(id, round, 0, none)["outcome"], "no_grasp");
