@@ -7,9 +7,9 @@
 namespace graspd::sim {
 namespace {
 
-// The object nearest the grasp centre: the one whose world bounds, shrunk to the object's
-// collision vertices, come closest to p_WG. Vertex distance is enough to tell which object the
-// fingers were aimed at; -1 when none is within the hand's reach (half the opening + 3 cm).
+// The object nearest the grasp centre p_W: per convex piece, the largest signed distance to its
+// face planes (0 inside; outside, a lower bound of the true distance, which is enough to tell
+// which object the fingers were aimed at); -1 when none is within `reach_m`.
 int NearestObject(PhysicsWorld& world, const Eigen::Vector3d& p_W, double reach_m) {
   int best = -1;
   double best_distance = reach_m;
@@ -19,8 +19,10 @@ int NearestObject(PhysicsWorld& world, const Eigen::Vector3d& p_W, double reach_
     const ObjectModel& model = world.Model(handle);
     double distance = std::numeric_limits<double>::infinity();
     for (const TriangleMesh& part : model.collision_parts) {
-      // Distance to a convex piece: positive outside (max over its face planes), so a point
-      // inside a piece counts as 0.
+      // Faces of a V-HACD piece are not reliably wound: each is oriented away from the mean.
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& v : part.vertices) mean += v.cast<double>();
+      mean /= static_cast<double>(part.vertices.size());
       double outside = -std::numeric_limits<double>::infinity();
       for (const auto& t : part.triangles) {
         const Eigen::Vector3d a = part.vertices[t[0]].cast<double>();
@@ -28,10 +30,6 @@ int NearestObject(PhysicsWorld& world, const Eigen::Vector3d& p_W, double reach_
             (part.vertices[t[1]].cast<double>() - a).cross(part.vertices[t[2]].cast<double>() - a);
         if (n.norm() < 1e-12) continue;
         Eigen::Vector3d unit = n.normalized();
-        // Faces of a V-HACD piece are not reliably wound: orient each away from the piece's mean.
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (const auto& v : part.vertices) mean += v.cast<double>();
-        mean /= static_cast<double>(part.vertices.size());
         if (unit.dot(a - mean) < 0) unit = -unit;
         outside = std::max(outside, unit.dot(p_O - a));
       }
