@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/io/packed_cloud.h"
+#include "core/io/rgbd_image.h"
 #include "proto/convert/packed_cloud_conversion.h"
 #include "proto/convert/pose_conversion.h"
 
@@ -16,30 +17,24 @@ void SetBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, graspd::v1::Ax
   ToProtoVector(hi, *box.mutable_max_m());
 }
 
-// The frame as an organized cloud in W (NaN where the sensor returned nothing).
+// The frame as an organized cloud in W (NaN where the sensor returned nothing): core's
+// back-projection in C, then moved by X_WC.
 PointCloud WorldCloud(const PlannerInput& in) {
   const RenderedFrame& f = *in.frame;
-  PointCloud cloud;
-  cloud.width = static_cast<std::uint32_t>(f.width_px);
-  cloud.height = static_cast<std::uint32_t>(f.height_px);
+  const auto width = static_cast<std::uint32_t>(f.width_px),
+             height = static_cast<std::uint32_t>(f.height_px);
+  RgbdImages images;
+  images.intrinsics = {width,           height,          in.camera.fx_px,
+                       in.camera.fy_px, in.camera.cx_px, in.camera.cy_px};
+  images.depth.width_px = width;
+  images.depth.height_px = height;
+  images.depth.depth_m = f.depth_m;
+  images.color = ColorImage{width, height, f.rgb};
+  PointCloud cloud = BackProjectRgbd(images);
   cloud.frame_id = "world";
-  cloud.points.resize(f.depth_m.size());
-  cloud.colors.resize(f.depth_m.size());
   const Eigen::Isometry3f X_WC = in.X_WC.cast<float>();
-  const float nan = std::nanf("");
-  for (int v = 0; v < f.height_px; ++v) {
-    for (int u = 0; u < f.width_px; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * f.width_px + u;
-      const float z = f.depth_m[i];
-      cloud.colors[i] = Rgb{f.rgb[3 * i], f.rgb[3 * i + 1], f.rgb[3 * i + 2]};
-      if (!std::isfinite(z)) {
-        cloud.points[i] = Eigen::Vector3f(nan, nan, nan);
-        continue;
-      }
-      const Eigen::Vector3f p_C(static_cast<float>((u - in.camera.cx_px) / in.camera.fx_px) * z,
-                                static_cast<float>((v - in.camera.cy_px) / in.camera.fy_px) * z, z);
-      cloud.points[i] = X_WC * p_C;
-    }
+  for (Eigen::Vector3f& p : cloud.points) {
+    if (IsFinite(p)) p = X_WC * p;
   }
   return cloud;
 }

@@ -76,9 +76,10 @@ RoundResult RunClutterRemovalRound(const RoundConfig& config,
     }
     AttemptRecord record;
     record.attempt = attempt;
-    record.objects_on_table = static_cast<int>(world.ObjectHandles().size());
+    const std::vector<int> on_table = world.ObjectHandles();
+    record.objects_on_table = static_cast<int>(on_table.size());
     for (auto& [handle, body] : body_of_handle) {
-      const bool present = std::ranges::count(world.ObjectHandles(), handle) > 0;
+      const bool present = std::ranges::count(on_table, handle) > 0;
       renderer.SetVisible(body, present);
       if (present) renderer.SetPose(body, world.ObjectPose(handle));
     }
