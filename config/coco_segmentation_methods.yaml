@@ -1,4 +1,4 @@
-# Pipeline B (DESIGN.md §1 B): which segmentation method each detector class
+# Pipeline B (docs/architecture.md, Pipeline B): which segmentation method each detector class
 # gets. Keys are the 80 COCO class names exactly as the detector's names file
 # spells them (data/detector/yolo-fastest-1.1/coco.names); values are one of
 #   planar                  the dominant plane (signs, books, boards)

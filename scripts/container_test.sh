@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The container image, proven with podman (DESIGN.md §7: no Docker engine here):
+# The container image, proven with podman (docs/architecture.md, Build environment:
+# no Docker engine here):
 #   1. a debian:bookworm-slim base from debootstrap --variant=minbase (this machine's
 #      apt source), `podman import`ed and cached in build-container/ (git-ignored);
 #   2. `cmake --install` of the native build into docker/staging/ and

@@ -1,5 +1,5 @@
 // graspd-health-probe: the container / orchestrator health check for graspd
-// (grpc_health_probe cannot be installed here; DESIGN.md §7).
+// (grpc_health_probe cannot be installed here; docs/architecture.md, Build environment).
 //   graspd-health-probe [--address A] [--service S] [--timeout-ms N]
 //                       [--tls --tls-ca F --tls-cert F --tls-key F --tls-server-name N]
 //   graspd-health-probe --tcp HOST:PORT [--timeout-ms N]

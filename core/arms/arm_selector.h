@@ -1,5 +1,6 @@
 #pragma once
-// Which arm executes a grasp (pipeline B's rule, DESIGN.md §1 B and §5): the
+// Which arm executes a grasp (pipeline B's rule, docs/architecture.md,
+// Pipeline B and robot_bridge/): the
 // arm whose hand is closest to the mean of the grasp positions; if it cannot
 // reach (its reachability test fails for every grasp), the other(s) in order of
 // hand distance; if none can, no arm, with each arm's reason. Frames: world W.

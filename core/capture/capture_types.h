@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline D's inputs (DESIGN.md §1 D): a phone capture as decoded frames with
+// Pipeline D's inputs (docs/architecture.md, Pipeline D): a phone capture as decoded frames with
 // known camera poses. World frame W = the capture's frame, in metres (callers
 // scale capture units to metres before building these). Camera frame C uses
 // OpenCV axes (x right, y down, z forward); X_WC maps p_CP to p_WP.

@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline D's ground plane and object (DESIGN.md §1 D), world frame W, metres.
+// Pipeline D's ground plane and object (docs/architecture.md, Pipeline D), world frame W, metres.
 //
 // Ground: RANSAC (core/segmentation/support_plane_estimator.h) over the whole
 // cloud; with up_W the normal must lie within 20° of it and points along it;

@@ -1,5 +1,5 @@
 #pragma once
-// kNN outlier removal as in Dex-Net AR (DESIGN.md §1 D): a point is dropped
+// kNN outlier removal as in Dex-Net AR (docs/architecture.md, Pipeline D): a point is dropped
 // when the mean Euclidean distance to its k nearest other points exceeds
 // epsilon. Exact: the kept set is the one a brute-force kNN gives (distances
 // in double from the float coordinates; neighbours are other finite points,

@@ -1,5 +1,5 @@
 #pragma once
-// A virtual depth camera (DESIGN.md §1 D): renders a point cloud, seen from
+// A virtual depth camera (docs/architecture.md, Pipeline D): renders a point cloud, seen from
 // X_WC with pinhole intrinsics, into a depth image (metres along the optical
 // axis, OpenCV axes), optionally over a ground plane as background, then
 // fills the holes between the sparse points. Thread-safe (pure).

@@ -1,5 +1,5 @@
 #pragma once
-// The virtual depth camera's viewpoints (DESIGN.md §1 D): one top-down view
+// The virtual depth camera's viewpoints (docs/architecture.md, Pipeline D): one top-down view
 // and (count - 1) views tilted by tilt_deg from it, evenly spaced in azimuth
 // around the vertical through the object centre, every one looking at the
 // centre from the same distance. Camera frames use OpenCV axes (z forward,

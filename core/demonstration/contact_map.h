@@ -1,5 +1,5 @@
 #pragma once
-// Per-model-point maps accumulated over a demonstration (DESIGN.md §1 E): a
+// Per-model-point maps accumulated over a demonstration (docs/architecture.md, Pipeline E): a
 // count v per point (incremented, or weighted, each frame the point is a grasp
 // or contact point) and its histogram-equalized 0-255 form used for colouring
 // (red channel = equalized v). Thread-safe (pure functions).

@@ -1,6 +1,6 @@
 #pragma once
 // Local maxima of a grasp-quality map inside a box: the "take the best grasp
-// inside the detector's box" step of pipeline C (DESIGN.md §1 C), with the
+// inside the detector's box" step of pipeline C (docs/architecture.md, Pipeline C), with the
 // semantics of skimage.feature.peak_local_max as the generative-grasping
 // papers use it. Cost is proportional to the box (plus a min_distance frame),
 // not to the map. Thread-safe.

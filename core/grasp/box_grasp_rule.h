@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline A's grasp rule (DESIGN.md §1 A) on a support-aligned object box:
+// Pipeline A's grasp rule (docs/architecture.md, Pipeline A) on a support-aligned object box:
 // the target is the object's centroid; when the box is lower than it is wide
 // and long the hand comes from the top (approach = -support normal), otherwise
 // from the side (approach horizontal, from the sensor's side of the object).

@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline B's class-aware segmentation (DESIGN.md §1 B): a labelled cloud
+// Pipeline B's class-aware segmentation (docs/architecture.md, Pipeline B): a labelled cloud
 // (the points inside one detection box) is reduced to the object's points by
 // one of eight methods chosen by its class. Each method is its own unit in
 // this folder; SegmentObject dispatches. Frames: everything in the cloud's

@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop grasp averaging for pipeline C (DESIGN.md §1 C): per frame the
+// Closed-loop grasp averaging for pipeline C (docs/architecture.md, Pipeline C): per frame the
 // planner's best grasp for the target (or none when the target was not seen)
 // comes in, in the world frame W; the tracker averages the last N seen grasps
 // (N = far_window while the camera is farther than near_distance_m from the

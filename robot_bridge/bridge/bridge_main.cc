@@ -1,5 +1,5 @@
 // graspd-bridge: runs beside a robot cell, attaches to graspd and executes its
-// pick jobs on the cell's arms and grippers (DESIGN.md §5).
+// pick jobs on the cell's arms and grippers (docs/architecture.md, robot_bridge/).
 //   graspd-bridge --cell cell.yaml [--graspd HOST:PORT]
 // SIGINT / SIGTERM stop the arms, end the stream and exit 0.
 

@@ -1,5 +1,6 @@
 #pragma once
-// Runs one PickJob from graspd on the cell's arms (DESIGN.md §1 B, §5): the
+// Runs one PickJob from graspd on the cell's arms (docs/architecture.md,
+// Pipeline B and robot_bridge/): the
 // grasps (cell frame) are checked (finite poses, gripper range), the arm is
 // chosen by pipeline B's rule (the hand closest to the mean grasp position,
 // with UR IK reachability; core/arms ChooseArm), and the pick sequence runs on

@@ -1,4 +1,4 @@
-# Gripper drivers on their controllers' own protocols (DESIGN.md §5): OnRobot
+# Gripper drivers on their controllers' own protocols (docs/architecture.md, robot_bridge/): OnRobot
 # RG2 / RG6 over Modbus TCP (libmodbus), Robotiq 2F over the URCap socket; and
 # the finger model the gripper simulators share.
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)

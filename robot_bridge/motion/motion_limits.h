@@ -1,5 +1,6 @@
 #pragma once
-// The bridge's motion safety checks (DESIGN.md §5): every trajectory is checked
+// The bridge's motion safety checks (docs/architecture.md, robot_bridge/):
+// every trajectory is checked
 // here before it reaches an ArmController, and a request that fails is refused
 // with INVALID_ARGUMENT naming the offending element ("trajectory[12].qd[3]")
 // and why ("joint speed 3.5 rad/s above the cap 1.0 rad/s"). Two levels of

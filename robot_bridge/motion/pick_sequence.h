@@ -1,5 +1,5 @@
 #pragma once
-// One pick on one arm (DESIGN.md §5): for each grasp in rank order, plan the
+// One pick on one arm (docs/architecture.md, robot_bridge/): for each grasp in rank order, plan the
 // whole motion from the arm's current joints and check every segment
 // (PlanPick, robot_bridge/motion/pick_plan.h) BEFORE anything moves; an
 // unsafe or unreachable grasp is skipped without sending anything. The first
@@ -54,7 +54,7 @@ class PickSequence {
                  const std::function<void(const PickProgressEvent&)>& progress,
                  const std::atomic<bool>& stop);
   // Whether the last Run sent any trajectory to the arm (false: the arm did
-  // not move, so another arm may try the same job, DESIGN.md §1 B).
+  // not move, so another arm may try the same job, docs/architecture.md, Pipeline B).
   bool motion_sent() const { return motion_sent_; }
 
  private:

@@ -1,5 +1,5 @@
 #pragma once
-// The bridge side of Universal Robots "external control" (DESIGN.md §5): the
+// The bridge side of Universal Robots "external control" (docs/architecture.md, robot_bridge/): the
 // bridge listens on three ports, sends ControlScript() to the controller's
 // primary/secondary interface, and the robot program connects back:
 //   reverse (50001)        bridge → robot, every keepalive_period: the control

@@ -1,5 +1,5 @@
 // graspd + graspd-bridge + simulated UR5 controllers + simulated OnRobot RG6
-// grippers, all over real loopback sockets (DESIGN.md §5).
+// grippers, all over real loopback sockets (docs/architecture.md, robot_bridge/).
 #include <gtest/gtest.h>
 
 #include <chrono>
