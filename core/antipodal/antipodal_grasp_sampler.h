@@ -1,5 +1,5 @@
 #pragma once
-// Antipodal grasp sampling (the GPD / agile_grasp family; DESIGN.md §1 B):
+// Antipodal grasp sampling (the GPD / agile_grasp family; docs/architecture.md, Pipeline B):
 // estimate surface normals, sample surface points of the object, build a
 // local frame at each (normal, principal curvature axis), try several hand
 // orientations about the normal and several approach depths, reject hands

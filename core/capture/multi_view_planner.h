@@ -1,5 +1,5 @@
 #pragma once
-// Multi-view grasp planning on a cleaned capture (DESIGN.md §1 D): the object
+// Multi-view grasp planning on a cleaned capture (docs/architecture.md, Pipeline D): the object
 // cloud is rendered by the virtual depth camera from each virtual view
 // (virtual_views.h) over the ground plane, holes inpainted, and planned by a
 // depth planner (target box = the object's pixels, 4 px grown, crop_to_target: the

@@ -1,4 +1,4 @@
-# Grasp and contact maps from a demonstration (DESIGN.md §1 E): per-frame
+# Grasp and contact maps from a demonstration (docs/architecture.md, Pipeline E): per-frame
 # fingertip and part-to-part radius searches over kd-trees built once per part.
 graspd_library(graspd_core_demonstration
   SOURCES

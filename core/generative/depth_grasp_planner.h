@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline C (DESIGN.md §1 C): grasps from a depth image (optionally with
+// Pipeline C (docs/architecture.md, Pipeline C): grasps from a depth image (optionally with
 // registered colour), planned in image space as per-pixel quality / angle /
 // width maps and lifted to 6-D top-down grasps in the camera frame C (approach
 // along the optical axis +z; closing direction in the image plane). Two
