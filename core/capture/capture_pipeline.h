@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline D end to end (DESIGN.md §1 D): sparse reconstruction (or a given
+// Pipeline D end to end (docs/architecture.md, Pipeline D): sparse reconstruction (or a given
 // cloud) → RANSAC ground plane → kNN outlier removal → the object (what stands
 // above the plane) → a virtual depth camera rendering the object from several
 // orientations (top-down and 45° around it; PhoXi intrinsics by default) →

@@ -1,6 +1,6 @@
 #pragma once
 // Per-frame accumulation of grasp and contact maps from a demonstration
-// (DESIGN.md §1 E). Each part is a rigid point model p_PM in its own frame P
+// (docs/architecture.md, Pipeline E). Each part is a rigid point model p_PM in its own frame P
 // (metres); a kd-tree over it is built once, at Create. Each frame gives the
 // parts' poses X_CP in the camera frame C (nullopt = the part was not seen)
 // and optionally the fingertips p_CF in C (one per finger, in finger_names

@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline B end to end (DESIGN.md §1 B) on one registered RGB-D frame: detect
+// Pipeline B end to end (docs/architecture.md, Pipeline B) on one registered RGB-D frame: detect
 // objects in the colour image, cut each detection's box out of the depth into
 // a labelled cloud, segment every object with its class's method (in
 // parallel), fit its collision box, and sample antipodal grasps on it against

@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline A (DESIGN.md §1 A): crop to the workspace, voxel-downsample, find
+// Pipeline A (docs/architecture.md, Pipeline A): crop to the workspace, voxel-downsample, find
 // the support plane by RANSAC, cluster what stands on it into objects, fit a
 // collision box per object and apply the box grasp rule. One call is
 // self-contained; a TabletopPlanner is immutable after construction and safe to
