@@ -8,8 +8,9 @@
 
 #include "core/antipodal/grasp_ranking.h"
 #include "core/antipodal/hand_evaluator.h"
-#include "core/antipodal/surface_normals.h"
+#include "core/antipodal/local_frame.h"
 #include "core/mesh/point_kd_tree.h"
+#include "core/mesh/surface_normals.h"
 #include "core/segmentation/voxel_downsampler.h"
 
 namespace graspd {
@@ -141,36 +142,32 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   }
   centroid /= static_cast<float>(object.size());
   const Eigen::Vector3f sensor = request.sensor_origin_F.cast<float>();
-  const float normal_radius = static_cast<float>(config.normal_radius_m);
-  const bool sensor_inside = (sensor.array() >= lo.array() - normal_radius).all() &&
-                             (sensor.array() <= hi.array() + normal_radius).all();
+  const float normal_radius_m = static_cast<float>(config.normal_radius_m);
+  const bool sensor_inside = (sensor.array() >= lo.array() - normal_radius_m).all() &&
+                             (sensor.array() <= hi.array() + normal_radius_m).all();
 
   HandSearchParams params;
   const Gripper& g = request.gripper;
-  params.hand.max_opening = static_cast<float>(g.max_opening_m);
-  params.hand.min_opening = static_cast<float>(g.min_opening_m);
-  params.hand.opening_margin = static_cast<float>(g.opening_margin_m);
-  params.hand.finger_depth = static_cast<float>(g.finger_depth_m);
-  params.hand.finger_width = static_cast<float>(g.finger_width_m);
-  params.hand.finger_thickness = static_cast<float>(g.finger_thickness_m);
-  params.hand.palm_depth = static_cast<float>(config.palm_depth_m);
+  params.gripper = g;
+  params.palm_depth_m = config.palm_depth_m;
   params.num_orientations = config.num_orientations;
   // Evenly spaced up to the finger depth less a gap, so that the deepest
   // hand reaches as far as it can (a cylinder's widest chord lies a radius
   // behind the sample) without the palm touching the sample.
   const float palm_gap = std::max(0.003f, static_cast<float>(config.voxel_size_m));
+  const auto finger_depth_m = static_cast<float>(g.finger_depth_m);
   for (int k = 0; k < config.num_depths; ++k) {
-    const float depth = params.hand.finger_depth * static_cast<float>(k + 1) /
-                            static_cast<float>(config.num_depths) -
-                        palm_gap;
-    params.depths.push_back(
-        std::max(depth, 0.5f * params.hand.finger_depth / static_cast<float>(config.num_depths)));
+    const float depth =
+        finger_depth_m * static_cast<float>(k + 1) / static_cast<float>(config.num_depths) -
+        palm_gap;
+    params.depths_m.push_back(
+        std::max(depth, 0.5f * finger_depth_m / static_cast<float>(config.num_depths)));
   }
   params.min_points = config.min_points_in_closing_region;
   params.max_collision_points = config.max_collision_points;
   params.cos_friction_cone = static_cast<float>(std::cos(std::atan(config.friction_coefficient)));
-  params.contact_band = std::max(0.003f, 1.5f * static_cast<float>(config.voxel_size_m));
-  params.clearance = static_cast<float>(config.support_clearance_m);
+  params.contact_band_m = std::max(0.003f, 1.5f * static_cast<float>(config.voxel_size_m));
+  params.clearance_m = static_cast<float>(config.support_clearance_m);
   Eigen::Vector3f up = Eigen::Vector3f::UnitZ();
   if (request.support_plane_F) {
     const double norm = request.support_plane_F->normal.norm();
@@ -182,7 +179,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
       d = -d;
     }
     params.plane_normal = n;
-    params.plane_offset = d;
+    params.plane_offset_m = d;
     params.down = -n;
     up = n;
   } else if (!sensor_inside && (sensor - centroid).norm() > 1e-6f) {
@@ -206,7 +203,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
         continue;
       }
       if (params.plane_normal &&
-          params.plane_normal->dot(p) + params.plane_offset < params.clearance) {
+          params.plane_normal->dot(p) + params.plane_offset_m < params.clearance_m) {
         continue;
       }
       near.push_back(p, static_cast<std::uint32_t>(i));
@@ -226,7 +223,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   orientation.reference = sensor_inside ? centroid : sensor;
   orientation.away_from_reference = sensor_inside;
   // Computed on first use: only near the samples and at the contacts.
-  LazySurfaceNormals normals(object_tree, object, normal_radius, orientation);
+  LazySurfaceNormals normals(object_tree, object, config.normal_radius_m, orientation);
   end_stage("normals");
   if (auto e = stop.Check("sampling")) return *e;
 
@@ -236,7 +233,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   samples.reserve(std::min(order.size(), static_cast<std::size_t>(config.num_samples)));
   for (std::uint32_t i : order) {
     if (samples.size() >= static_cast<std::size_t>(config.num_samples)) break;
-    if (normals[i].squaredNorm() > 0.5f) samples.push_back(i);
+    if (HasNormal(normals[i])) samples.push_back(i);
   }
   end_stage("sampling");
 
@@ -251,7 +248,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
     }
     const std::uint32_t s = samples[i];
     const std::optional<LocalSurfaceFrame> frame =
-        EstimateLocalFrame(object_tree, normals, object[s], normals[s], normal_radius);
+        EstimateLocalFrame(object_tree, normals, object[s], normals[s], normal_radius_m);
     if (frame) evaluator.EvaluateSample(s, *frame, &passed, &counters);
   }
   result.candidates = counters.candidates;
@@ -273,7 +270,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
     Grasp grasp;
     grasp.X_FG.linear() = c.R_FG.cast<double>();
     grasp.X_FG.translation() = c.p_FG.cast<double>();
-    grasp.opening_m = c.opening;
+    grasp.opening_m = c.opening_m;
     grasp.force_n = g.max_force_n;
     grasp.score = c.score;
     grasp.approach = c.R_FG.col(2).dot(-up) >= cos_top ? ApproachKind::kTop : ApproachKind::kSide;

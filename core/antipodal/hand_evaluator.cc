@@ -28,27 +28,33 @@ HandEvaluator::HandEvaluator(HandSearchParams params,
       object_tree_(object_tree),
       obstacle_points_(obstacle_points),
       obstacle_tree_(obstacle_tree) {
+  const Gripper& g = params_.gripper;
+  hand_ = {static_cast<float>(g.max_opening_m),     static_cast<float>(g.min_opening_m),
+           static_cast<float>(g.opening_margin_m),  static_cast<float>(g.finger_depth_m),
+           static_cast<float>(g.finger_width_m),    static_cast<float>(g.finger_thickness_m),
+           static_cast<float>(params_.palm_depth_m)};
   gather_radius_ = GatherRadius(params_);
 }
 
 float HandEvaluator::GatherRadius(const HandSearchParams& params) {
-  const HandGeometry& h = params.hand;
-  float d_min = 0, d_max = 0;
-  if (!params.depths.empty()) {
-    d_min = *std::min_element(params.depths.begin(), params.depths.end());
-    d_max = *std::max_element(params.depths.begin(), params.depths.end());
+  const Gripper& g = params.gripper;
+  double d_min = 0, d_max = 0;
+  if (!params.depths_m.empty()) {
+    d_min = *std::min_element(params.depths_m.begin(), params.depths_m.end());
+    d_max = *std::max_element(params.depths_m.begin(), params.depths_m.end());
   }
   // The centred fingers never reach past max_opening/2 + margin/2 + thickness.
-  const float x = h.max_opening / 2 + h.opening_margin / 2 + h.finger_thickness;
-  const float y = h.finger_width / 2;
-  const float z = std::max(std::abs(d_max), std::abs(h.finger_depth + h.palm_depth - d_min));
-  return std::sqrt(x * x + y * y + z * z);
+  const double x = g.max_opening_m / 2 + g.opening_margin_m / 2 + g.finger_thickness_m;
+  const double y = g.finger_width_m / 2;
+  const double z =
+      std::max(std::abs(d_max), std::abs(g.finger_depth_m + params.palm_depth_m - d_min));
+  return static_cast<float>(std::sqrt(x * x + y * y + z * z));
 }
 
 void HandEvaluator::EvaluateSample(std::uint32_t sample, const LocalSurfaceFrame& frame,
                                    std::vector<HandCandidate>* out, HandCounters* counters) {
   const std::size_t hands =
-      static_cast<std::size_t>(params_.num_orientations) * params_.depths.size();
+      static_cast<std::size_t>(params_.num_orientations) * params_.depths_m.size();
   counters->candidates += hands;
   const Eigen::Vector3f& s = object_points_[sample];
   const Eigen::Vector3f approach = -frame.normal;
@@ -69,7 +75,7 @@ void HandEvaluator::EvaluateSample(std::uint32_t sample, const LocalSurfaceFrame
     obstacle_tree_->ForEachInRadius(
         s, gather_radius_, [&](std::uint32_t j, float) { add((*obstacle_points_)[j], j, false); });
   }
-  const float half_width = params_.hand.finger_width / 2;
+  const float half_width = hand_.finger_width_m / 2;
   for (int k = 0; k < params_.num_orientations; ++k) {
     const float theta = std::numbers::pi_v<float> * static_cast<float>(k) /
                         static_cast<float>(params_.num_orientations);
@@ -83,14 +89,14 @@ void HandEvaluator::EvaluateSample(std::uint32_t sample, const LocalSurfaceFrame
       if (std::abs(y) > half_width) continue;
       slab_.push_back({c * p.u + sn * p.v, y, p.w, p.index, p.is_object});
     }
-    for (float depth : params_.depths) EvaluateHand(s, axes, depth, out, counters);
+    for (float depth : params_.depths_m) EvaluateHand(s, axes, depth, out, counters);
   }
 }
 
 void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes, float depth,
                                  std::vector<HandCandidate>* out, HandCounters* counters) {
-  const HandGeometry& h = params_.hand;
-  const float half_max = h.max_opening / 2;
+  const Hand& h = hand_;
+  const float half_max = h.max_opening_m / 2;
   // Object points between the fully opened fingers.
   held_.clear();
   float x_min = std::numeric_limits<float>::max(), x_max = -x_min;
@@ -99,7 +105,7 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
     const SlabPoint& p = slab_[i];
     if (!p.is_object) continue;
     const float z = p.w - depth;
-    if (z > 0 || z < -h.finger_depth || std::abs(p.x) > half_max) continue;
+    if (z > 0 || z < -h.finger_depth_m || std::abs(p.x) > half_max) continue;
     held_.push_back(i);
     x_min = std::min(x_min, p.x);
     x_max = std::max(x_max, p.x);
@@ -111,8 +117,8 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
     ++counters->too_few;
     return;
   }
-  const float opening = x_max - x_min + h.opening_margin;
-  if (opening > h.max_opening || opening < h.min_opening) {
+  const float opening = x_max - x_min + h.opening_margin_m;
+  if (opening > h.max_opening_m || opening < h.min_opening_m) {
     ++counters->too_wide;
     return;
   }
@@ -120,14 +126,14 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
   const Eigen::Vector3f origin = sample + depth * axes.z + x_centre * axes.x;
 
   if (params_.plane_normal) {
-    const float finger_x = opening / 2 + h.finger_thickness / 2;
-    const Eigen::Vector3f finger_half(h.finger_thickness / 2, h.finger_width / 2,
-                                      h.finger_depth / 2);
-    const Eigen::Vector3f palm_half(opening / 2 + h.finger_thickness, h.finger_width / 2,
-                                    h.palm_depth / 2);
-    if (!BoxAboveSupport(origin, axes, {-finger_x, 0, -h.finger_depth / 2}, finger_half) ||
-        !BoxAboveSupport(origin, axes, {finger_x, 0, -h.finger_depth / 2}, finger_half) ||
-        !BoxAboveSupport(origin, axes, {0, 0, -h.finger_depth - h.palm_depth / 2}, palm_half)) {
+    const float finger_x = opening / 2 + h.finger_thickness_m / 2;
+    const Eigen::Vector3f finger_half(h.finger_thickness_m / 2, h.finger_width_m / 2,
+                                      h.finger_depth_m / 2);
+    const Eigen::Vector3f palm_half(opening / 2 + h.finger_thickness_m, h.finger_width_m / 2,
+                                    h.palm_depth_m / 2);
+    if (!BoxAboveSupport(origin, axes, {-finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
+        !BoxAboveSupport(origin, axes, {finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
+        !BoxAboveSupport(origin, axes, {0, 0, -h.finger_depth_m - h.palm_depth_m / 2}, palm_half)) {
       ++counters->support;
       return;
     }
@@ -135,13 +141,13 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
 
   // Fingers and palm clear of everything; nothing but held object points
   // between the fingers.
-  const float outer = opening / 2 + h.finger_thickness;
+  const float outer = opening / 2 + h.finger_thickness_m;
   int hits = 0;
   for (const SlabPoint& p : slab_) {
     const float z = p.w - depth;
-    if (z > 0 || z < -h.finger_depth - h.palm_depth) continue;
+    if (z > 0 || z < -h.finger_depth_m - h.palm_depth_m) continue;
     if (std::abs(p.x - x_centre) > outer) continue;
-    if (z >= -h.finger_depth && p.is_object && p.x >= x_min && p.x <= x_max) continue;
+    if (z >= -h.finger_depth_m && p.is_object && p.x >= x_min && p.x <= x_max) continue;
     if (++hits > params_.max_collision_points) {
       ++counters->collision;
       return;
@@ -159,11 +165,11 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
   } low, high;
   for (std::uint32_t i : held_) {
     const SlabPoint& p = slab_[i];
-    const bool is_low = p.x <= x_min + params_.contact_band;
-    const bool is_high = p.x >= x_max - params_.contact_band;
+    const bool is_low = p.x <= x_min + params_.contact_band_m;
+    const bool is_high = p.x >= x_max - params_.contact_band_m;
     if (!is_low && !is_high) continue;
     const Eigen::Vector3f& n = object_normals_[p.index];
-    if (n.squaredNorm() < 0.5f) continue;
+    if (!HasNormal(n)) continue;
     const float alignment = std::abs(n.dot(axes.x));
     for (Side* side : {is_low ? &low : nullptr, is_high ? &high : nullptr}) {
       if (side == nullptr) continue;
@@ -180,9 +186,9 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
   const float antipodal = std::min(low.alignment / static_cast<float>(low.total),
                                    high.alignment / static_cast<float>(high.total));
 
-  const float depth_held = std::clamp((z_max - z_min) / h.finger_depth, 0.0f, 1.0f);
+  const float depth_held = std::clamp((z_max - z_min) / h.finger_depth_m, 0.0f, 1.0f);
   const float off_centre =
-      std::abs(y_sum / static_cast<float>(held_.size())) / (h.finger_width / 2);
+      std::abs(y_sum / static_cast<float>(held_.size())) / (h.finger_width_m / 2);
   const float centring = 1.0f - std::min(1.0f, off_centre);
   const float score = kWeightAntipodal * antipodal + kWeightDepth * depth_held +
                       kWeightCentre * centring + kWeightApproach * ApproachScore(origin, axes.z);
@@ -191,7 +197,7 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
   candidate.R_FG.col(1) = axes.y;
   candidate.R_FG.col(2) = axes.z;
   candidate.p_FG = origin;
-  candidate.opening = opening;
+  candidate.opening_m = opening;
   candidate.score = std::clamp(score, 0.0f, 1.0f);
   out->push_back(candidate);
 }
@@ -202,9 +208,10 @@ bool HandEvaluator::BoxAboveSupport(const Eigen::Vector3f& origin, const Axes& a
   const Eigen::Vector3f& n = *params_.plane_normal;
   const Eigen::Vector3f centre =
       origin + centre_G.x() * axes.x + centre_G.y() * axes.y + centre_G.z() * axes.z;
-  const float lowest = n.dot(centre) + params_.plane_offset - half_G.x() * std::abs(n.dot(axes.x)) -
-                       half_G.y() * std::abs(n.dot(axes.y)) - half_G.z() * std::abs(n.dot(axes.z));
-  return lowest >= params_.clearance;
+  const float lowest = n.dot(centre) + params_.plane_offset_m -
+                       half_G.x() * std::abs(n.dot(axes.x)) - half_G.y() * std::abs(n.dot(axes.y)) -
+                       half_G.z() * std::abs(n.dot(axes.z));
+  return lowest >= params_.clearance_m;
 }
 
 float HandEvaluator::ApproachScore(const Eigen::Vector3f& origin,

@@ -13,11 +13,13 @@
 // (centred on the sample): the opening is their extent along x plus the
 // margin, and the hand is shifted along x to centre them (xc). A hand is kept
 // when those points are at least `min_points`, the opening fits the stroke,
-// every box is `clearance` above the support plane, no more than
+// every box is `clearance_m` above the support plane, no more than
 // `max_collision_points` scene or object points lie in the fingers and palm or
 // scene points between the fingers, and at each jaw at least half the contact
-// points (within `contact_band` of the extreme along x) have normals within
-// the friction cone of the closing axis. Not thread-safe (reuses buffers): one per thread.
+// points (within `contact_band_m` of the extreme along x) have normals within
+// the friction cone of the closing axis. Units: metres; every point and
+// direction in the cloud frame F. Computes in float (the gripper's doubles are
+// converted once, at construction). Not thread-safe (reuses buffers): one per thread.
 
 #include <cstdint>
 #include <optional>
@@ -25,35 +27,34 @@
 
 #include <Eigen/Core>
 
-#include "core/antipodal/surface_normals.h"
+#include "core/antipodal/local_frame.h"
+#include "core/grasp/gripper.h"
 #include "core/mesh/point_kd_tree.h"
+#include "core/mesh/surface_normals.h"
 
 namespace graspd {
 
-struct HandGeometry {
-  float max_opening = 0, min_opening = 0, opening_margin = 0;
-  float finger_depth = 0, finger_width = 0, finger_thickness = 0, palm_depth = 0;
-};
-
 struct HandSearchParams {
-  HandGeometry hand;
-  int num_orientations = 8;   // over [0, pi)
-  std::vector<float> depths;  // fingertip offsets past the sample along the approach
+  Gripper gripper;              // fingers, stroke and opening margin (validated by the caller)
+  double palm_depth_m = 0.0;    // the sampler's palm box behind the fingers, along the approach
+  int num_orientations = 8;     // over [0, pi)
+  std::vector<float> depths_m;  // fingertip offsets past the sample along the approach
   int min_points = 10;
   int max_collision_points = 0;
   float cos_friction_cone = 0.9f;
-  float contact_band = 0.003f;
-  // Support plane n·p + d >= clearance for every box; n points to the object's side.
+  float contact_band_m = 0.003f;
+  // Support plane n·p + d >= clearance_m for every box; n (unit, frame F)
+  // points to the object's side.
   std::optional<Eigen::Vector3f> plane_normal;
-  float plane_offset = 0, clearance = 0;
-  std::optional<Eigen::Vector3f> down;             // for the approach score (top-down)
-  std::optional<Eigen::Vector3f> sensor_position;  // for the approach score (line of sight)
+  float plane_offset_m = 0, clearance_m = 0;
+  std::optional<Eigen::Vector3f> down;             // for the approach score (top-down), frame F
+  std::optional<Eigen::Vector3f> sensor_position;  // for the approach score (line of sight), F
 };
 
 struct HandCandidate {
   Eigen::Matrix3f R_FG;  // columns: closing x, y, approach z
   Eigen::Vector3f p_FG;  // origin midway between the fingertips
-  float opening = 0;     // margin included
+  float opening_m = 0;   // margin included
   float score = 0;       // in [0, 1]
 };
 
@@ -93,6 +94,11 @@ class HandEvaluator {
   struct Axes {
     Eigen::Vector3f x, y, z;
   };
+  // The gripper and palm as the inner loops use them: float, converted once.
+  struct Hand {
+    float max_opening_m, min_opening_m, opening_margin_m;
+    float finger_depth_m, finger_width_m, finger_thickness_m, palm_depth_m;
+  };
 
   void EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes, float depth,
                     std::vector<HandCandidate>* out, HandCounters* counters);
@@ -101,6 +107,7 @@ class HandEvaluator {
   float ApproachScore(const Eigen::Vector3f& origin, const Eigen::Vector3f& approach) const;
 
   HandSearchParams params_;
+  Hand hand_;
   const std::vector<Eigen::Vector3f>& object_points_;
   LazySurfaceNormals& object_normals_;
   const PointKdTree& object_tree_;

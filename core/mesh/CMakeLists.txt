@@ -1,4 +1,5 @@
-# Triangle meshes (OBJ, PLY, STL), surface sampling and a static kd-tree.
+# Triangle meshes (OBJ, PLY, STL), surface sampling, a static kd-tree and the
+# PCA surface normals over it (shared by core/antipodal and core/object_segmentation).
 # The PLY reader reuses core/io's PLY header parser and body sources.
 graspd_library(graspd_core_mesh
   SOURCES
@@ -6,6 +7,7 @@ graspd_library(graspd_core_mesh
     ply_mesh_reader.cc
     point_kd_tree.cc
     stl_reader.cc
+    surface_normals.cc
     surface_sampler.cc
     text_vertex.cc
     triangle_mesh.cc

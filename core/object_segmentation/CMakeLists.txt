@@ -1,8 +1,7 @@
 # Pipeline B's class-aware segmentation: eight methods (one unit each), the
 # class → method table compiled in from config/coco_segmentation_methods.yaml,
 # and parallel segmentation of a frame's labelled clouds (TBB).
-find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree features segmentation
-             sample_consensus)
+find_package(PCL 1.13 REQUIRED COMPONENTS common search kdtree segmentation sample_consensus)
 find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 
@@ -25,7 +24,6 @@ graspd_library(graspd_core_object_segmentation
     cylinder_segmenter.cc
     horizontal_plane_segmenter.cc
     method_input.cc
-    normal_estimation.cc
     object_segmenter.cc
     parallel_segmentation.cc
     planar_segmenter.cc
@@ -37,8 +35,8 @@ graspd_library(graspd_core_object_segmentation
     sphere_segmenter.cc
     tabletop_segmenter.cc
     vertical_plane_handle_segmenter.cc
-  PUBLIC_DEPS graspd_core_common
-  PRIVATE_DEPS graspd_core_segmentation ${PCL_LIBRARIES} yaml-cpp TBB::tbb)
+  PUBLIC_DEPS graspd_core_cloud graspd_core_common
+  PRIVATE_DEPS graspd_core_mesh graspd_core_segmentation ${PCL_LIBRARIES} yaml-cpp TBB::tbb)
 target_include_directories(graspd_core_object_segmentation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(graspd_core_object_segmentation PRIVATE ${PCL_DEFINITIONS})
 # parallel_segmentation.h includes core/detection/labelled_cloud.h (plain

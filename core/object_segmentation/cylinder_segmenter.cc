@@ -1,6 +1,7 @@
 #include "core/object_segmentation/cylinder_segmenter.h"
 
-#include "core/object_segmentation/normal_estimation.h"
+#include "core/mesh/point_kd_tree.h"
+#include "core/mesh/surface_normals.h"
 
 namespace graspd::internal {
 namespace {
@@ -23,16 +24,18 @@ CylinderModel ToCylinder(const Eigen::VectorXd& c, const std::vector<Eigen::Vect
 ObjectSegment SegmentCylinder(const MethodInput& input, const SegmentationContext& context,
                               const SegmentationConfig& config) {
   ObjectSegment out;
-  const EstimatedNormals estimated =
-      EstimateNormals(input.points, config.normal_radius_m, context.sensor_origin_F);
+  const PointKdTree tree(input.points);
+  const std::vector<Eigen::Vector3f> estimated = EstimateSurfaceNormals(
+      tree, input.points, config.normal_radius_m,
+      {context.sensor_origin_F.cast<float>(), /*away_from_reference=*/false});
   // The cylinder model needs a normal at every point it samples.
   std::vector<std::uint32_t> with_normal;
   std::vector<Eigen::Vector3f> points, normals;
   for (std::size_t i = 0; i < input.points.size(); ++i) {
-    if (!IsFinite(estimated.normals[i])) continue;
+    if (!HasNormal(estimated[i])) continue;
     with_normal.push_back(static_cast<std::uint32_t>(i));
     points.push_back(input.points[i]);
-    normals.push_back(estimated.normals[i]);
+    normals.push_back(estimated[i]);
   }
   const auto min_inliers = static_cast<std::size_t>(config.min_model_inliers);
   if (points.size() < min_inliers) {

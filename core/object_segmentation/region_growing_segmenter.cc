@@ -6,9 +6,11 @@
 #include <pcl/segmentation/region_growing.h>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 
-#include "core/object_segmentation/normal_estimation.h"
+#include "core/mesh/point_kd_tree.h"
+#include "core/mesh/surface_normals.h"
 #include "core/object_segmentation/seeded_ransac.h"
 
 namespace graspd::internal {
@@ -22,17 +24,24 @@ ObjectSegment SegmentRegionGrowing(const MethodInput& input, const SegmentationC
                  std::to_string(min_points);
     return out;
   }
-  const EstimatedNormals estimated =
-      EstimateNormals(input.points, config.normal_radius_m, context.sensor_origin_F);
+  const PointKdTree tree(input.points);
+  const NormalsAndCurvature estimated = EstimateNormalsAndCurvature(
+      tree, input.points, config.normal_radius_m,
+      {context.sensor_origin_F.cast<float>(), /*away_from_reference=*/false});
+  // Points without a normal get PCL's NaN and stay out of the indices (the
+  // growing searches and reads only indexed points).
+  const float nan = std::numeric_limits<float>::quiet_NaN();
   auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>>();
   normals->resize(input.points.size());
   auto with_normal = pcl::make_shared<pcl::Indices>();
   for (std::size_t i = 0; i < input.points.size(); ++i) {
     const Eigen::Vector3f& n = estimated.normals[i];
-    (*normals)[i] = pcl::Normal(n.x(), n.y(), n.z(), estimated.curvature[i]);
-    if (IsFinite(n) && std::isfinite(estimated.curvature[i])) {
-      with_normal->push_back(static_cast<pcl::index_t>(i));
+    if (!HasNormal(n)) {
+      (*normals)[i] = pcl::Normal(nan, nan, nan, nan);
+      continue;
     }
+    (*normals)[i] = pcl::Normal(n.x(), n.y(), n.z(), estimated.curvature[i]);
+    with_normal->push_back(static_cast<pcl::index_t>(i));
   }
 
   // PCL 1.13's RegionGrowing reads its first seed without checking that any
