@@ -7,7 +7,8 @@ find_package(nlohmann_json REQUIRED)
 
 # ServerConfig, its YAML file and its command-line flags.
 graspd_library(graspd_server_config
-  SOURCES server_config.cc config_fields.cc config_yaml.cc config_cli.cc
+  SOURCES server_config.cc config_sections.cc config_fields.cc config_deprecated_keys.cc
+          config_yaml.cc config_cli.cc
   PUBLIC_DEPS graspd_core_common graspd_core_grasp graspd_core_planning graspd_core_detection
               graspd_core_object_segmentation graspd_core_antipodal graspd_core_registration
               graspd_core_tracking graspd_core_generative

@@ -1,19 +1,24 @@
-// Command-line flags for every config key, generated from the field table.
+// Command-line flags for every config key, generated from the field table,
+// and the deprecated flags of renamed keys (config_deprecated_keys.h).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <map>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
+#include "server/config_deprecated_keys.h"
 #include "server/config_fields.h"
 #include "server/config_loader.h"
 
 namespace graspd::server {
 namespace {
 
-CLI::Option* AddFlag(CLI::App& app, const ConfigField& field, ServerConfig& bound) {
-  const std::string name = FlagNameForKey(field.key);
-  const std::string help = std::string(field.help) + " [yaml: " + field.key + "]";
+constexpr const char* kDeprecatedGroup = "Deprecated (removed in the next release)";
+
+CLI::Option* AddFlag(CLI::App& app, const std::string& name, const std::string& help,
+                     const ConfigField& field, ServerConfig& bound) {
   return std::visit(
       [&](auto* target) -> CLI::Option* {
         using T = std::remove_pointer_t<decltype(target)>;
@@ -35,6 +40,41 @@ CLI::Option* AddFlag(CLI::App& app, const ConfigField& field, ServerConfig& boun
       field.ref(bound));
 }
 
+struct FlagOption {
+  const ConfigField* field;
+  CLI::Option* option;
+  const DeprecatedConfigKey* deprecated;  // set for a deprecated flag
+};
+
+// One flag per field; plus, per renamed key whose flag name changed, its old
+// flag bound to the same member and excluded with the new one.
+std::vector<FlagOption> AddFlags(CLI::App& app, ServerConfig& bound) {
+  std::vector<FlagOption> flags;
+  std::map<std::string, FlagOption> by_key;
+  for (const ConfigField& field : ConfigFields()) {
+    const std::string help =
+        std::string(field.help).append(" [yaml: ").append(field.key).append("]");
+    FlagOption flag{&field, AddFlag(app, FlagNameForKey(field.key), help, field, bound), nullptr};
+    flags.push_back(flag);
+    by_key.emplace(field.key, flag);
+  }
+  for (const DeprecatedConfigKey& d : DeprecatedConfigKeys()) {
+    const std::string old_flag = FlagNameForKey(d.old_key);
+    const std::string new_flag = FlagNameForKey(d.new_key);
+    if (old_flag == new_flag) continue;  // only the YAML spelling changed
+    const FlagOption& current = by_key.at(d.new_key);
+    const std::string help = std::string("deprecated: use ").append(new_flag);
+    CLI::Option* option = AddFlag(app, old_flag, help, *current.field, bound);
+    option->group(kDeprecatedGroup)->excludes(current.option);
+    flags.push_back({current.field, option, &d});
+  }
+  return flags;
+}
+
+void NoteOnce(std::vector<DeprecatedName>& notes, DeprecatedName note) {
+  if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(std::move(note));
+}
+
 }  // namespace
 
 CommandLineOutcome ParseServerCommandLine(int argc, const char* const* argv) {
@@ -49,10 +89,7 @@ CommandLineOutcome ParseServerCommandLine(int argc, const char* const* argv) {
   app.add_option("--config", config_path, "YAML config file (see server/graspd.example.yaml)")
       ->check(CLI::ExistingFile);
   ServerConfig flags;  // bound to the flags; defaults shown in --help
-  std::vector<std::pair<const ConfigField*, CLI::Option*>> options;
-  for (const ConfigField& field : ConfigFields()) {
-    options.emplace_back(&field, AddFlag(app, field, flags));
-  }
+  const std::vector<FlagOption> options = AddFlags(app, flags);
 
   CommandLineOutcome outcome;
   try {
@@ -68,8 +105,9 @@ CommandLineOutcome ParseServerCommandLine(int argc, const char* const* argv) {
   }
 
   ServerConfig config;
+  std::vector<DeprecatedName> deprecated;
   if (!config_path.empty()) {
-    Result<ServerConfig> loaded = LoadServerConfigFile(config_path);
+    Result<ServerConfig> loaded = LoadServerConfigFile(config_path, &deprecated);
     if (!loaded.ok()) {
       outcome.exit_code = 2;
       outcome.message = "graspd: config: " + loaded.error().ToString();
@@ -77,8 +115,13 @@ CommandLineOutcome ParseServerCommandLine(int argc, const char* const* argv) {
     }
     config = std::move(loaded).value();
   }
-  for (const auto& [field, option] : options) {
-    if (option->count() > 0) CopyConfigField(*field, flags, config);
+  for (const FlagOption& flag : options) {
+    if (flag.option->count() == 0) continue;
+    CopyConfigField(*flag.field, flags, config);
+    if (flag.deprecated != nullptr) {
+      NoteOnce(deprecated, {FlagNameForKey(flag.deprecated->old_key),
+                            FlagNameForKey(flag.deprecated->new_key)});
+    }
   }
   if (MaybeError e = ValidateServerConfig(config)) {
     outcome.exit_code = 2;
@@ -86,6 +129,7 @@ CommandLineOutcome ParseServerCommandLine(int argc, const char* const* argv) {
     return outcome;
   }
   outcome.config = std::move(config);
+  outcome.deprecated = std::move(deprecated);
   return outcome;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// The table of every ServerConfig member by its YAML key ("planner.voxel_size_m").
+// The table of every ServerConfig member by its YAML key, which is the
+// member's path ("planner.voxel_size_m" is ServerConfig::planner.voxel_size_m).
 // YAML loading, command-line flags and --help are all generated from this one
 // table, so a member cannot be settable in one place and missing in another.
+// Renamed keys still read under their old names: config_deprecated_keys.h.
 // Internal to server/ (config_loader.h is the public entry point).
 
 #include <cstdint>
@@ -17,7 +19,7 @@ using ConfigFieldRef = std::variant<int*, std::int64_t*, std::uint32_t*, std::ui
                                     float*, bool*, std::string*, LogFormat*>;
 
 struct ConfigField {
-  const char* key;   // dotted YAML path; the flag is "--" + key with '.' and '_' as '-'
+  const char* key;   // dotted member path; the flag is "--" + key with '.' and '_' as '-'
   const char* help;  // one line, units included
   ConfigFieldRef (*ref)(ServerConfig& config);
 };

@@ -1,11 +1,14 @@
-// YAML → ServerConfig through the field table (config_fields.h).
+// YAML → ServerConfig through the field table (config_fields.h) and the
+// deprecated spellings of renamed keys (config_deprecated_keys.h).
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <type_traits>
 
+#include "server/config_deprecated_keys.h"
 #include "server/config_fields.h"
 #include "server/config_loader.h"
 
@@ -55,9 +58,57 @@ MaybeError ReadScalar(const YAML::Node& node, const std::string& key, ConfigFiel
       ref);
 }
 
-// Walks a mapping, resolving every leaf against the field table.
-MaybeError Apply(const YAML::Node& map, const std::string& prefix,
-                 const std::map<std::string, const ConfigField*>& fields, ServerConfig& config) {
+// A key as it may be spelled in the file: a field's key, or a deprecated one.
+struct KeySpelling {
+  const ConfigField* field;
+  const char* replaced_by;  // the field's key when this spelling is deprecated, else nullptr
+};
+
+std::map<std::string, KeySpelling> KeySpellings() {
+  std::map<std::string, KeySpelling> keys;
+  std::map<std::string, const ConfigField*> by_key;
+  for (const ConfigField& f : ConfigFields()) {
+    keys.emplace(f.key, KeySpelling{&f, nullptr});
+    by_key.emplace(f.key, &f);
+  }
+  for (const DeprecatedConfigKey& d : DeprecatedConfigKeys()) {
+    keys.emplace(d.old_key, KeySpelling{by_key.at(d.new_key), d.new_key});
+  }
+  return keys;
+}
+
+struct ApplyState {
+  const std::map<std::string, KeySpelling>& keys;
+  ServerConfig& config;
+  std::map<const ConfigField*, std::string> spelled;  // fields set so far, key as written
+  std::vector<DeprecatedName> deprecated;
+};
+
+MaybeError SetLeaf(const YAML::Node& value, const std::string& key, const KeySpelling& spelling,
+                   ApplyState& state) {
+  auto [it, first] = state.spelled.emplace(spelling.field, key);
+  if (!first && it->second != key) {
+    return InvalidArgument(spelling.field->key, std::string("given both as '")
+                                                    .append(it->second)
+                                                    .append("' and as '")
+                                                    .append(key)
+                                                    .append("'; use only '")
+                                                    .append(spelling.field->key)
+                                                    .append("'"));
+  }
+  if (spelling.replaced_by != nullptr) {
+    DeprecatedName use{key, spelling.replaced_by};
+    if (std::find(state.deprecated.begin(), state.deprecated.end(), use) ==
+        state.deprecated.end()) {
+      state.deprecated.push_back(std::move(use));
+    }
+  }
+  return ReadScalar(value, key, spelling.field->ref(state.config));
+}
+
+// Walks a mapping, resolving every leaf against the key spellings.
+MaybeError Apply(const YAML::Node& map, const std::string& prefix, ApplyState& state) {
+  const std::map<std::string, KeySpelling>& fields = state.keys;
   for (const auto& entry : map) {
     // A complex key ("? [a, b]: 1") is a mapping or sequence, not a name: as<std::string>()
     // would throw (found by fuzz/server_config_fuzzer).
@@ -67,7 +118,7 @@ MaybeError Apply(const YAML::Node& map, const std::string& prefix,
     }
     const std::string key = prefix + entry.first.Scalar();
     if (auto it = fields.find(key); it != fields.end()) {
-      if (auto e = ReadScalar(entry.second, key, it->second->ref(config))) return e;
+      if (auto e = SetLeaf(entry.second, key, it->second, state)) return e;
       continue;
     }
     const std::string section = key + ".";
@@ -75,14 +126,15 @@ MaybeError Apply(const YAML::Node& map, const std::string& prefix,
     const bool is_section = next != fields.end() && next->first.starts_with(section);
     if (!is_section) return InvalidArgument("config", "unknown key '" + key + "'");
     if (!entry.second.IsMap()) return InvalidArgument(key, "expected a mapping");
-    if (auto e = Apply(entry.second, section, fields, config)) return e;
+    if (auto e = Apply(entry.second, section, state)) return e;
   }
   return std::nullopt;
 }
 
 }  // namespace
 
-Result<ServerConfig> ParseServerConfigYaml(std::string_view yaml_text, const ServerConfig& base) {
+Result<ServerConfig> ParseServerConfigYaml(std::string_view yaml_text, const ServerConfig& base,
+                                           std::vector<DeprecatedName>* deprecated) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
@@ -92,18 +144,22 @@ Result<ServerConfig> ParseServerConfigYaml(std::string_view yaml_text, const Ser
   ServerConfig config = base;
   if (root.IsNull()) return config;  // an empty file keeps every default
   if (!root.IsMap()) return InvalidArgument("config", "the top level must be a mapping");
-  std::map<std::string, const ConfigField*> fields;
-  for (const ConfigField& f : ConfigFields()) fields.emplace(f.key, &f);
-  if (auto e = Apply(root, "", fields, config)) return *e;
+  static const std::map<std::string, KeySpelling> kKeys = KeySpellings();
+  ApplyState state{kKeys, config, {}, {}};
+  if (auto e = Apply(root, "", state)) return *e;
+  if (deprecated != nullptr) {
+    deprecated->insert(deprecated->end(), state.deprecated.begin(), state.deprecated.end());
+  }
   return config;
 }
 
-Result<ServerConfig> LoadServerConfigFile(const std::string& path) {
+Result<ServerConfig> LoadServerConfigFile(const std::string& path,
+                                          std::vector<DeprecatedName>* deprecated) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return InvalidArgument("config", "cannot read '" + path + "'");
   std::ostringstream text;
   text << in.rdbuf();
-  Result<ServerConfig> config = ParseServerConfigYaml(text.str());
+  Result<ServerConfig> config = ParseServerConfigYaml(text.str(), {}, deprecated);
   if (!config.ok()) {
     Error e = config.error();
     e.message = path + ": " + e.message;

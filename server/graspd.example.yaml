@@ -1,26 +1,31 @@
 # graspd example configuration: every key with its default. Pass it with
 # `graspd --config server/graspd.example.yaml`; flags given on the command line
-# override it (e.g. --queue-capacity 32). Unknown keys are an error.
+# override it (e.g. --queue-capacity 32). Unknown keys are an error; a bad value
+# in any section stops graspd at start-up (exit 2, the key on stderr).
+# Renamed keys (their old names still work until the next release, with a
+# warning): keepalive.{time_ms,timeout_ms,permit_without_calls} -> keepalive_*,
+# log.{format,level} -> log_format / log_level, limits.max_grasps /
+# limits.max_objects -> default_max_grasps / default_max_objects,
+# detector.{weights,cfg,names} -> detector.{model_path,config_path,names_path},
+# segmentation.{table,threads} -> segmentation_table / segmentation_threads.
 listen_address: 0.0.0.0:50051   # port 0 picks a free port
 worker_threads: 0               # planning threads; 0 = hardware concurrency
 queue_capacity: 16              # waiting planning requests; more get RESOURCE_EXHAUSTED
 max_message_bytes: 67108864     # 64 MiB, receive and send
-keepalive:
-  time_ms: 30000
-  timeout_ms: 10000
-  permit_without_calls: true
+keepalive_time_ms: 30000        # ping an idle connection this often
+keepalive_timeout_ms: 10000     # and close it when the ping is not acknowledged in time
+keepalive_permit_without_calls: true
 drain_timeout_ms: 5000          # SIGTERM/SIGINT: time in-flight calls get to finish
 scene_store:
   max_scenes: 64
   max_total_bytes: 1073741824   # 1 GiB over all uploaded scenes
   max_scene_bytes: 268435456    # 256 MiB per upload
 upload_chunk_max_bytes: 1048576 # 1 MiB per UploadScene chunk
-log:
-  format: text                  # text | json (one JSON object per line)
-  level: info                   # trace, debug, info, warn, error, critical, off
+log_format: text                # text | json (one JSON object per line)
+log_level: info                 # trace, debug, info, warn, error, critical, off
+default_max_grasps: 16          # when a request leaves its PlanLimits.max_grasps at 0
+default_max_objects: 64         # when a request leaves its PlanLimits.max_objects at 0
 limits:
-  max_grasps: 16                # when a request leaves limits.max_grasps at 0
-  max_objects: 64
   max_concurrent_streams: 64    # open calls per HTTP/2 connection
   max_sessions: 32              # open streaming sessions, all clients together
   session_idle_timeout_ms: 60000
@@ -70,18 +75,18 @@ planner:                        # pipeline A (TabletopPlannerConfig)
   object_clearance_m: 0.012
   box_margin_m: 0.0
   seed: 42
-detector:                       # pipeline B/C object detector (OpenCV DNN); no weights = none
-  weights: ""                   # darknet .weights or .onnx, e.g. ../shared/data/detector/yolo-fastest-1.1/yolo-fastest-1.1-xl.weights
-  cfg: ""                       # the darknet .cfg; empty for ONNX
-  names: ""                     # class names, one per line (coco.names)
+detector:                       # pipeline B/C object detector (OpenCV DNN); no model_path = none
+  model_path: ""                # darknet .weights or .onnx, e.g. ../shared/data/detector/yolo-fastest-1.1/yolo-fastest-1.1-xl.weights
+  config_path: ""               # the darknet .cfg; empty for ONNX
+  names_path: ""                # class names, one per line (coco.names)
   input_width_px: 0             # 0 = from the .cfg
   input_height_px: 0
   letterbox: false
   confidence_threshold: 0.25
   nms_iou_threshold: 0.45
+segmentation_table: ""          # pipeline B: class -> method YAML; empty = config/coco_segmentation_methods.yaml (built in)
+segmentation_threads: 2         # objects of one request segmented in parallel
 segmentation:                   # pipeline B class-aware segmentation
-  table: ""                     # class -> method YAML; empty = config/coco_segmentation_methods.yaml (built in)
-  threads: 2
   voxel_size_m: 0.004
   plane_distance_m: 0.01
   cylinder_distance_m: 0.01

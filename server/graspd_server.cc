@@ -24,7 +24,7 @@ GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger
   scenes_ = std::make_unique<SceneStore>(config_.scene_store);
   context_.reset(
       new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}, nullptr});
-  admission_ = std::make_unique<CallAdmission>(config_.service_limits);
+  admission_ = std::make_unique<CallAdmission>(config_.limits);
   context_->admission = admission_.get();
   service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
   demonstration_service_ =
@@ -57,7 +57,7 @@ Result<int> GraspdServer::Start() {
     builder.experimental().SetInterceptorCreators(std::move(creators));
   }
   builder.AddChannelArgument(GRPC_ARG_MAX_CONCURRENT_STREAMS,
-                             config_.service_limits.max_concurrent_streams);
+                             config_.limits.max_concurrent_streams);
   builder.AddListeningPort(config_.listen_address, *credentials, &port_);
   builder.RegisterService(service_.get());
   builder.RegisterService(demonstration_service_.get());

@@ -45,6 +45,13 @@ int main(int argc, char** argv) {
 
   auto logger = std::make_shared<graspd::server::StructuredLogger>(cli.config->log_format,
                                                                    cli.config->log_level);
+  // Renamed keys and flags still work for one release (config_deprecated_keys.h).
+  for (const graspd::server::DeprecatedName& d : cli.deprecated) {
+    logger->Log(graspd::server::LogSeverity::kWarn, "deprecated_config_key",
+                {{"old", d.old_name},
+                 {"new", d.new_name},
+                 {"note", std::string("the old name is removed in the next release")}});
+  }
   graspd::server::GraspdServer server(*cli.config, logger);
   graspd::Result<int> port = server.Start();
   if (!port.ok()) {

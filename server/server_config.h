@@ -1,7 +1,9 @@
 #pragma once
 // The one typed configuration of the graspd server. Every member has a
 // documented default; a YAML file (--config) and command-line flags override
-// them (see config_loader.h). Plain value type, no thread-safety concerns.
+// them (see config_loader.h). A member's config key is its path here
+// ("planner.voxel_size_m", "default_max_grasps"). Plain value type, no
+// thread-safety concerns.
 
 #include <cstdint>
 #include <string>
@@ -47,7 +49,7 @@ struct MetricsConfig {
   std::string listen_address;  // host:port serving /metrics over HTTP, e.g. "0.0.0.0:9464"
 };
 
-// Limits that keep one client from starving the others (server/limits).
+// Limits that keep one client from starving the others (server/limits), keys limits.*.
 struct ServiceLimits {
   int max_concurrent_streams = 64;       // open calls per HTTP/2 connection
   int max_sessions = 32;                 // open streaming sessions, all clients together
@@ -68,14 +70,14 @@ struct ServerConfig {
   std::int64_t upload_chunk_max_bytes = 1LL << 20;  // per UploadScene chunk (1 MiB)
   LogFormat log_format = LogFormat::kText;
   std::string log_level = "info";          // trace, debug, info, warn, error, critical, off
-  std::uint32_t default_max_grasps = 16;   // PlanLimits.max_grasps == 0
-  std::uint32_t default_max_objects = 64;  // PlanLimits.max_objects == 0
+  std::uint32_t default_max_grasps = 16;   // when a request's PlanLimits.max_grasps is 0
+  std::uint32_t default_max_objects = 64;  // when a request's PlanLimits.max_objects is 0
   Gripper default_gripper;                 // members a request leaves at 0
   TabletopPlannerConfig planner;           // pipeline A parameters
   DemonstrationLimits demonstration;       // per AnalyzeDemonstration session
   CaptureConfig capture;                   // ReconstructCapture limits and defaults
   RobotServiceConfig robot;                // attached bridges, heartbeats
-  // Pipeline B. No detector.weights = no detector: class targets get FAILED_PRECONDITION.
+  // Pipeline B. No detector.model_path = no detector: class targets get FAILED_PRECONDITION.
   DetectorConfig detector;
   std::string segmentation_table;  // class → method YAML; "" = the built-in COCO table
   int segmentation_threads = 2;    // objects segmented in parallel per request
@@ -88,14 +90,16 @@ struct ServerConfig {
   TlsServerConfig tls;
   AuthConfig auth;
   MetricsConfig metrics;
-  ServiceLimits service_limits;
+  ServiceLimits limits;
 };
 
 // Worker threads actually started (resolves 0 to the hardware concurrency).
 int EffectiveWorkerThreads(const ServerConfig& config);
 
-// INVALID_ARGUMENT naming the config key (e.g. "scene_store.max_scenes") for a
-// value the server cannot run with.
+// Runs every section's check (config_sections.h): the first INVALID_ARGUMENT,
+// its field the full config key (e.g. "segmentation.plane_distance_m"), for a
+// value the server cannot run with. File paths are checked when the server
+// starts (GraspdServer::Start).
 MaybeError ValidateServerConfig(const ServerConfig& config);
 
 const char* LogFormatName(LogFormat format);

@@ -114,6 +114,10 @@ std::string NoGraspReason(const AntipodalResult& r) {
 
 }  // namespace
 
+MaybeError ValidateAntipodalSamplerConfig(const AntipodalSamplerConfig& config) {
+  return ValidateConfig(config);
+}
+
 Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
                                               const AntipodalSamplerConfig& config,
                                               const StopToken& stop) {

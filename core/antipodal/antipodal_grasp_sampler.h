@@ -84,6 +84,11 @@ struct AntipodalSamplerConfig {
   double dedupe_angle_deg = 15.0;   // ... and within this rotation are duplicates
 };
 
+// INVALID_ARGUMENT naming the member ("num_samples", unprefixed) for a count
+// < 1 (max_collision_points < 0), a non-finite or negative length, a
+// non-positive normal_radius_m or a dedupe_angle_deg outside [0, 180].
+MaybeError ValidateAntipodalSamplerConfig(const AntipodalSamplerConfig& config);
+
 struct AntipodalRequest {
   const PointCloud* object = nullptr;  // the object's points, frame F; required
   const PointCloud* scene = nullptr;   // obstacles (may include the object); null = object only

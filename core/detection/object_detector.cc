@@ -162,6 +162,8 @@ MaybeError CheckYoloOutputs(const std::vector<cv::Mat>& outs,
 
 }  // namespace
 
+MaybeError ValidateDetectorConfig(const DetectorConfig& config) { return ValidateNumbers(config); }
+
 struct ObjectDetector::Impl {
   DetectorConfig config;  // with the input size resolved
   std::vector<std::string> names;

@@ -39,6 +39,10 @@ struct DetectorConfig {
   int threads = 0;
 };
 
+// INVALID_ARGUMENT naming "detector.<member>" for a threshold outside [0, 1]
+// or a negative size / threads. The files are checked by ObjectDetector::Load.
+MaybeError ValidateDetectorConfig(const DetectorConfig& config);
+
 struct Detection {
   int class_id = 0;
   std::string label;

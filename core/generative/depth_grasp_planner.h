@@ -69,6 +69,10 @@ struct GenerativeModelSpec {
   int threads = 1;        // OpenCV DNN threads for the forward pass
 };
 
+// INVALID_ARGUMENT naming "generative.threads" for threads < 1. The files are
+// checked by LoadGenerativePlanner.
+MaybeError ValidateGenerativeModelSpec(const GenerativeModelSpec& spec);
+
 // FAILED_PRECONDITION naming "generative.model_dir" / "generative.card_path"
 // for a missing or corrupt model or card, or a model whose inputs / outputs do
 // not match its card (checked by a forward pass at load; the message names the

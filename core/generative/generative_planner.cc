@@ -223,9 +223,14 @@ class GenerativePlanner final : public DepthGraspPlanner {
 
 }  // namespace
 
+MaybeError ValidateGenerativeModelSpec(const GenerativeModelSpec& spec) {
+  if (spec.threads < 1) return InvalidArgument("generative.threads", "must be >= 1");
+  return std::nullopt;
+}
+
 Result<std::unique_ptr<DepthGraspPlanner>> LoadGenerativePlanner(const GenerativeModelSpec& spec) {
   namespace fs = std::filesystem;
-  if (spec.threads < 1) return InvalidArgument("generative.threads", "must be >= 1");
+  if (auto e = ValidateGenerativeModelSpec(spec)) return *e;
   const std::string card_path = spec.card_path.empty()
                                     ? (fs::path(spec.model_dir) / "model_card.yaml").string()
                                     : spec.card_path;

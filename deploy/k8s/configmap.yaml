@@ -14,9 +14,8 @@ data:
     worker_threads: 2               # = the CPU limit of the container
     queue_capacity: 16
     drain_timeout_ms: 20000         # SIGTERM drains this long; < terminationGracePeriodSeconds
-    log:
-      format: json                  # one JSON object per line, for the cluster's log collector
-      level: info
+    log_format: json                # one JSON object per line, for the cluster's log collector
+    log_level: info
     metrics:
       listen_address: 0.0.0.0:9464  # Prometheus /metrics; containerPort "metrics"
     limits:

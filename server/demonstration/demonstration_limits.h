@@ -4,6 +4,10 @@
 // RESOURCE_EXHAUSTED naming the field.
 
 #include <cstdint>
+#include <string>
+#include <utility>
+
+#include "core/common/result.h"
 
 namespace graspd::server {
 
@@ -17,5 +21,28 @@ struct DemonstrationLimits {
   std::uint32_t default_points_per_part = 10'000;
   std::uint64_t max_pending_frames = 10'000;  // frames waiting for a later glove sample
 };
+
+// INVALID_ARGUMENT naming "demonstration.<key>" for a limit < 1 or a
+// default_points_per_part above max_points_per_part.
+inline MaybeError ValidateDemonstrationLimits(const DemonstrationLimits& d) {
+  const std::pair<const char*, bool> at_least_one[] = {
+      {"max_mesh_bytes", d.max_mesh_bytes >= 1},
+      {"max_frame_bytes", d.max_frame_bytes >= 1},
+      {"max_frames", d.max_frames >= 1},
+      {"max_parts", d.max_parts >= 1},
+      {"max_fingers", d.max_fingers >= 1},
+      {"max_points_per_part", d.max_points_per_part >= 1},
+      {"default_points_per_part", d.default_points_per_part >= 1},
+      {"max_pending_frames", d.max_pending_frames >= 1},
+  };
+  for (const auto& [key, ok] : at_least_one) {
+    if (!ok) return InvalidArgument(std::string("demonstration.").append(key), "must be at least 1");
+  }
+  if (d.default_points_per_part > d.max_points_per_part) {
+    return InvalidArgument("demonstration.default_points_per_part",
+                           "must not exceed demonstration.max_points_per_part");
+  }
+  return std::nullopt;
+}
 
 }  // namespace graspd::server

@@ -9,6 +9,7 @@ target_link_libraries(graspd_server_test_support PUBLIC graspd_server_lib graspd
 graspd_target_warnings(graspd_server_test_support)
 
 graspd_test(server_config_test SOURCES server_config_test.cc DEPS graspd_server_config)
+graspd_test(config_validation_test SOURCES config_validation_test.cc DEPS graspd_server_config)
 graspd_test(planning_worker_pool_test SOURCES planning_worker_pool_test.cc DEPS graspd_server_pool)
 graspd_test(scene_store_test SOURCES scene_store_test.cc DEPS graspd_server_scene_store)
 graspd_test(structured_logger_test SOURCES structured_logger_test.cc
@@ -31,6 +32,10 @@ graspd_test(graspd_binary_test SOURCES graspd_binary_test.cc
             DEPS graspd_server_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(graspd_binary_test PRIVATE GRASPD_BINARY="$<TARGET_FILE:graspd>")
 add_dependencies(graspd_binary_test graspd)
+graspd_test(graspd_config_binary_test SOURCES graspd_config_binary_test.cc
+            DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(graspd_config_binary_test PRIVATE GRASPD_BINARY="$<TARGET_FILE:graspd>")
+add_dependencies(graspd_config_binary_test graspd)
 graspd_test(capture_service_test SOURCES capture_service_test.cc
             DEPS graspd_server_test_support graspd_test_phone_capture graspd_core_capture_files)
 add_subdirectory(demonstration)

@@ -167,7 +167,7 @@ TEST(ServerConfigTest, ValidationNamesTheKey) {
   EXPECT_FALSE(ValidateServerConfig(c).has_value());
   c = {};
   c.log_level = "loud";
-  EXPECT_EQ(ValidateServerConfig(c)->field, "log.level");
+  EXPECT_EQ(ValidateServerConfig(c)->field, "log_level");
   c = {};
   c.default_gripper.max_opening_m = -1;
   EXPECT_EQ(ValidateServerConfig(c)->field, "default_gripper.max_opening_m");

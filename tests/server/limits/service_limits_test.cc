@@ -20,9 +20,9 @@ using std::chrono::milliseconds;
 
 ServerConfig LimitsConfig(int max_sessions, int max_in_flight, int idle_timeout_ms = 60'000) {
   ServerConfig config = TestConfig();
-  config.service_limits.max_sessions = max_sessions;
-  config.service_limits.max_in_flight_per_client = max_in_flight;
-  config.service_limits.session_idle_timeout_ms = idle_timeout_ms;
+  config.limits.max_sessions = max_sessions;
+  config.limits.max_in_flight_per_client = max_in_flight;
+  config.limits.session_idle_timeout_ms = idle_timeout_ms;
   return config;
 }
 
@@ -168,7 +168,7 @@ TEST(ServiceLimitsTest, UploadThatKeepsSendingOutlivesTheIdleTimeout) {
 TEST(ServiceLimitsTest, MaxConcurrentStreamsHoldsBackStreamsOnOneConnection) {
   TestServer server(LimitsConfig(8, 16));
   ServerConfig one_stream = LimitsConfig(8, 16);
-  one_stream.service_limits.max_concurrent_streams = 1;
+  one_stream.limits.max_concurrent_streams = 1;
   TestServer limited(one_stream);
   for (TestServer* s : {&server, &limited}) {
     grpc::ClientContext held_context;

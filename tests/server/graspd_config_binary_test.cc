@@ -1,0 +1,104 @@
+// The graspd executable and its config: a bad value in any section stops it
+// before it listens (exit 2, the key on stderr); a deprecated key still works
+// and is logged once as a warning.
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/test_data.h"
+
+extern char** environ;
+
+namespace graspd::server {
+namespace {
+
+std::string TempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
+
+// Runs graspd with `args` to completion; returns its exit status, stderr in `err`.
+int RunGraspd(const std::vector<std::string>& args, std::string& err) {
+  const std::string err_path = TempPath("graspd_config_binary_test.err");
+  std::string command = GRASPD_BINARY;
+  for (const std::string& a : args) command.append(" '").append(a).append("'");
+  command.append(" > /dev/null 2> ").append(err_path);
+  const int status = std::system(command.c_str());
+  err = graspd::testing::ReadFileBytes(err_path);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(GraspdConfigBinaryTest, BadSegmentationValueStopsStartUpNamingTheKey) {
+  std::string err;
+  EXPECT_EQ(
+      RunGraspd({"--listen-address", "127.0.0.1:0", "--segmentation-plane-distance-m=-1"}, err), 2);
+  EXPECT_NE(err.find("segmentation.plane_distance_m: "), std::string::npos) << err;
+
+  const std::string config = TempPath("graspd_config_binary_test.yaml");
+  std::ofstream(config) << "listen_address: 127.0.0.1:0\nsegmentation:\n  voxel_size_m: -0.5\n";
+  EXPECT_EQ(RunGraspd({"--config", config}, err), 2);
+  EXPECT_NE(err.find("segmentation.voxel_size_m: "), std::string::npos) << err;
+}
+
+TEST(GraspdConfigBinaryTest, DeprecatedKeysStartWithOneWarningEach) {
+  const std::string config = TempPath("graspd_config_binary_deprecated.yaml");
+  std::ofstream(config) << "listen_address: 127.0.0.1:0\nworker_threads: 1\n"
+                           "log:\n  format: json\nlimits:\n  max_grasps: 8\n";
+  const std::string log_path = TempPath("graspd_config_binary_deprecated.log");
+  int out_pipe[2];
+  ASSERT_EQ(pipe(out_pipe), 0);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_path.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const char* argv[] = {GRASPD_BINARY, "--config",           config.c_str(), "--limits-max-objects",
+                        "9",           "--drain-timeout-ms", "100",          nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, GRASPD_BINARY, &actions, nullptr, const_cast<char**>(argv), environ),
+            0);
+  posix_spawn_file_actions_destroy(&actions);
+  close(out_pipe[1]);
+  FILE* out = fdopen(out_pipe[0], "r");
+  char line[256] = {};
+  const bool started = fgets(line, sizeof line, out) != nullptr;
+  kill(pid, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  fclose(out);
+  ASSERT_TRUE(started) << graspd::testing::ReadFileBytes(log_path);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+
+  std::map<std::string, std::string> warned;  // old -> new
+  int warnings = 0;
+  std::ifstream log(log_path);
+  for (std::string entry; std::getline(log, entry);) {
+    nlohmann::json j = nlohmann::json::parse(entry, nullptr, /*allow_exceptions=*/false);
+    ASSERT_FALSE(j.is_discarded()) << "not a JSON line: " << entry;
+    if (j.value("event", "") != "deprecated_config_key") continue;
+    ++warnings;
+    warned[j.value("old", "")] = j.value("new", "");
+  }
+  const std::map<std::string, std::string> expected = {
+      {"log.format", "log_format"},
+      {"limits.max_grasps", "default_max_grasps"},
+      {"--limits-max-objects", "--default-max-objects"},
+  };
+  EXPECT_EQ(warned, expected);
+  EXPECT_EQ(warnings, 3);
+}
+
+}  // namespace
+}  // namespace graspd::server
