@@ -6,7 +6,7 @@ add_executable(demonstration_bench ${CMAKE_CURRENT_LIST_DIR}/demonstration_bench
 target_compile_definitions(demonstration_bench PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 target_include_directories(demonstration_bench SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(demonstration_bench PRIVATE graspd_core_demonstration graspd_core_markers
+target_link_libraries(demonstration_bench PRIVATE graspd_core_pipeline_demonstration graspd_core_markers
                       graspd_core_mesh opencv_aruco opencv_calib3d opencv_imgproc opencv_imgcodecs
                       benchmark::benchmark)
 graspd_target_warnings(demonstration_bench)

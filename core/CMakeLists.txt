@@ -1,5 +1,6 @@
 # core/: algorithms on plain structs. No gRPC, no protobuf. One library per unit
 # folder, each linking only what it uses.
+add_subdirectory(cloud)
 add_subdirectory(common)
 add_subdirectory(io)
 add_subdirectory(segmentation)
@@ -17,5 +18,6 @@ add_subdirectory(registration)
 add_subdirectory(arms)
 add_subdirectory(tracking)
 add_subdirectory(generative)
-add_subdirectory(detection_planning)
+
 add_subdirectory(capture)
+add_subdirectory(pipelines)

@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/capture/capture_files.h"
+#include "core/capture/files/capture_files.h"
 #include "core/common/check.h"
 
 namespace graspd::fuzz {

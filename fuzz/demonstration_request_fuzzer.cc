@@ -16,8 +16,8 @@
 
 namespace {
 
-graspd::server::DemonstrationLimits SmallLimits() {
-  graspd::server::DemonstrationLimits limits;
+graspd::DemonstrationLimits SmallLimits() {
+  graspd::DemonstrationLimits limits;
   limits.max_mesh_bytes = 64 << 10;
   limits.max_frame_bytes = 64 << 10;
   limits.max_frames = 64;
@@ -32,7 +32,7 @@ graspd::server::DemonstrationLimits SmallLimits() {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const graspd::server::DemonstrationLimits limits = SmallLimits();
+  static const graspd::DemonstrationLimits limits = SmallLimits();
   graspd::server::DemonstrationStream stream(limits);
   bool result_sent = false;
   const auto sink = [&](graspd::v1::AnalyzeDemonstrationResponse response) {

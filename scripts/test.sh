@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up and runs every test: Debian packages (scripts/setup.sh),
+# the layering check (tools/check_layering.py, rules in docs/architecture.md),
 # a Release build in build/, buf lint on the protos, CTest (unit tests, service
 # tests over a real loopback server, the end-to-end demo checks), then
 #   - the container image built from that build and run with podman (scripts/container_test.sh),
@@ -33,7 +34,16 @@ if has_stage native || has_stage container; then
   # 20.6 min; bench/RESULTS.md "Whole .ci/run from a clean clone").
   generator=()
   [[ -f "$BUILD/CMakeCache.txt" ]] || generator=(-G Ninja)
-  cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
+  # The layering check (tools/check_layering.py) reads what this configure writes: the CMake file
+  # API's codemodel (sources per target) and the graphviz graph of the declared links.
+  mkdir -p "$BUILD/.cmake/api/v1/query" "$BUILD/layering"
+  touch "$BUILD/.cmake/api/v1/query/codemodel-v2"
+  printf 'set(GRAPHVIZ_GENERATE_PER_TARGET FALSE)\nset(GRAPHVIZ_GENERATE_DEPENDERS FALSE)\n' \
+    >"$BUILD/CMakeGraphVizOptions.cmake"
+  cmake -S "$ROOT" -B "$BUILD" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+    --graphviz="$BUILD/layering/targets.dot"
+  echo "[test] layering check"
+  python3 "$ROOT/tools/check_layering.py" "$BUILD"
   cmake --build "$BUILD" -j"$JOBS"
 fi
 if has_stage native; then

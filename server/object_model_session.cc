@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "core/common/stage_timing.h"
-#include "core/detection/labelled_cloud.h"
 #include "proto/convert/pose_conversion.h"
+#include "server/pipeline_configs.h"
 #include "server/plan_request_conversion.h"
 #include "server/plan_response_conversion.h"
 #include "server/scene_decoding.h"
@@ -24,16 +24,6 @@ v1::ViewStatus ToProto(ViewStatus status) {
       return v1::VIEW_STATUS_RESTARTED;
   }
   return v1::VIEW_STATUS_UNSPECIFIED;
-}
-
-PointCloud Transformed(const PointCloud& cloud_C, const Pose& X_WC) {
-  std::vector<Eigen::Vector3f> p_W;
-  p_W.reserve(cloud_C.size());
-  const Eigen::Isometry3f X = X_WC.cast<float>();
-  for (const Eigen::Vector3f& p : cloud_C.points) {
-    if (IsFinite(p)) p_W.push_back(X * p);
-  }
-  return PointCloud::Unorganized(std::move(p_W));
 }
 
 }  // namespace
@@ -61,7 +51,6 @@ Result<ObjectModelSession> ObjectModelSession::Create(
     e.field = "setup." + e.field;
     return e;
   }
-  s.gripper_ = *gripper;
   ObjectModelConfig model = config.object_model;
   const v1::ObjectModelOptions& o = setup.options();
   for (auto [value, target, name] :
@@ -78,10 +67,8 @@ Result<ObjectModelSession> ObjectModelSession::Create(
     e->field = "setup.options." + e->field;
     return *e;
   }
-  s.builder_.emplace(model);
-  s.segmentation_ = config.segmentation;
-  s.antipodal_ = config.antipodal;
-  s.max_grasps_ = setup.max_grasps() > 0 ? setup.max_grasps() : config.default_max_grasps;
+  s.pipeline_.emplace(model, DetectionConfigFrom(config), *gripper,
+                      setup.max_grasps() > 0 ? setup.max_grasps() : config.default_max_grasps);
   s.world_frame_id_ = setup.world_frame_id();
   return s;
 }
@@ -97,15 +84,12 @@ Result<PointCloud> ObjectModelSession::ObjectFromRgbd(
   if (!found.ok()) return found.error();
   if (!found->detection) return PointCloud{};
   ToProtoDetection(*found->detection, *response.mutable_detection());
-  const PointCloud organized = BackProjectRgbd(*images);
-  Result<LabelledCloud> labelled = CutLabelledCloud(organized, *found->detection, 1, "view");
-  if (!labelled.ok()) return labelled.error();
   const SegmentationMethod method = method_override_ ? *method_override_
                                     : target_.class_name.empty()
                                         ? SegmentationMethod::kRegionGrowing
                                         : models_->segmentation_table.MethodFor(target_.class_name);
   Result<ObjectSegment> segment =
-      SegmentObject(labelled->cloud, method, SegmentationContext{}, segmentation_, "view");
+      pipeline_->SegmentTarget(*images, *found->detection, method, "view");
   if (!segment.ok()) return segment.error();
   response.set_segmentation(SegmentationMethodName(method));
   return std::move(segment->points);
@@ -129,38 +113,23 @@ Result<v1::BuildObjectModelResponse> ObjectModelSession::AddView(const v1::Objec
       return InvalidArgument("view", "rgbd or cloud is required");
   }
   if (!object_C.ok()) return object_C.error();
-  if (object_C->CountFinite() < 10) {
+  Result<ObjectModelViewResult> added = pipeline_->AddView(*object_C, *X_WC, "view");
+  if (!added.ok()) return added.error();
+  if (!added->update) {
     response.set_status(v1::VIEW_STATUS_NOT_SEEN);
-    response.set_reason(object_C->empty() ? "the target was not found in this view"
-                                          : "fewer than 10 points of the target in this view");
   } else {
-    Result<ModelUpdate> update = builder_->AddView(Transformed(*object_C, *X_WC), "view");
-    if (!update.ok()) return update.error();
-    response.set_status(ToProto(update->status));
-    response.set_reason(update->reason);
-    response.set_fitness_m(update->fitness_m);
-    response.set_overlap(update->overlap);
-    response.set_correction_rotation_deg(update->rotation_deg);
-    response.set_correction_translation_m(update->translation_m);
-    box_W_ = update->collision_box_W;
-    views_in_model_ = static_cast<std::uint32_t>(update->views_in_model);
+    const ModelUpdate& update = *added->update;
+    response.set_status(ToProto(update.status));
+    response.set_fitness_m(update.fitness_m);
+    response.set_overlap(update.overlap);
+    response.set_correction_rotation_deg(update.rotation_deg);
+    response.set_correction_translation_m(update.translation_m);
   }
-  response.set_views_in_model(views_in_model_);
-  if (box_W_) ToProtoBox(*box_W_, world_frame_id_, *response.mutable_collision_box());
-  const PointCloud& model = builder_->model();
-  response.set_model_points(static_cast<std::uint32_t>(model.size()));
-  if (!model.empty()) {
-    AntipodalRequest request;
-    request.object = &model;
-    request.scene = &model;
-    request.gripper = gripper_;
-    request.sensor_origin_F = X_WC->translation();
-    Result<AntipodalResult> grasps = SampleAntipodalGrasps(request, antipodal_);
-    if (!grasps.ok()) return grasps.error();
-    for (std::size_t i = 0; i < grasps->grasps.size() && i < max_grasps_; ++i) {
-      ToProtoGrasp(grasps->grasps[i], world_frame_id_, *response.add_grasps());
-    }
-  }
+  response.set_reason(added->reason);
+  response.set_views_in_model(static_cast<std::uint32_t>(added->views_in_model));
+  if (added->box_W) ToProtoBox(*added->box_W, world_frame_id_, *response.mutable_collision_box());
+  response.set_model_points(static_cast<std::uint32_t>(added->model_points));
+  for (const Grasp& g : added->grasps_W) ToProtoGrasp(g, world_frame_id_, *response.add_grasps());
   response.set_ms(MillisecondsSince(start));
   return response;
 }

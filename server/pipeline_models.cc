@@ -15,7 +15,7 @@ Result<std::shared_ptr<const PipelineModels>> PipelineModels::Load(const ServerC
     Result<ClassMethodTable> table = ClassMethodTable::LoadFile(config.segmentation_table);
     if (!table.ok()) {
       Error e = table.error();
-      e.field = "segmentation.table" + (e.field.empty() ? "" : ": " + e.field);
+      e.field = "segmentation_table" + (e.field.empty() ? "" : ": " + e.field);
       return e;
     }
     models->segmentation_table = std::move(table).value();
@@ -31,9 +31,10 @@ Result<std::shared_ptr<const PipelineModels>> PipelineModels::Load(const ServerC
 
 Result<const ObjectDetector*> RequireDetector(const PipelineModels& models) {
   if (!models.detector) {
-    return Error{ErrorCode::kFailedPrecondition, "target.class_name",
-                 "no detector configured (start graspd with --detector-weights, --detector-cfg "
-                 "and --detector-names)"};
+    return Error{
+        ErrorCode::kFailedPrecondition, "target.class_name",
+        "no detector configured (start graspd with --detector-model-path, --detector-config-path "
+        "and --detector-names-path)"};
   }
   return models.detector.get();
 }

@@ -1,11 +1,11 @@
 #include "server/plan_pipelines.h"
 
-#include <algorithm>
 #include <chrono>
 
-#include "core/antipodal/antipodal_grasp_sampler.h"
-#include "core/detection_planning/detection_planner.h"
-#include "core/generative/depth_grasp_planner.h"
+#include "core/pipelines/detection/detection_pipeline.h"
+#include "core/pipelines/generative/generative_pipeline.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
+#include "server/pipeline_configs.h"
 #include "server/scene_decoding.h"
 #include "server/target_finder.h"
 
@@ -14,85 +14,27 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void RankAndCap(std::vector<Grasp>& grasps, std::size_t max_grasps) {
-  std::stable_sort(grasps.begin(), grasps.end(),
-                   [](const Grasp& a, const Grasp& b) { return a.score > b.score; });
-  if (grasps.size() > max_grasps) grasps.resize(max_grasps);
-}
-
-// Pipeline A's segmentation, then antipodal grasps on each object's points
-// with every object as an obstacle.
-Result<PlanResult> PlanAntipodalOnCloud(const PointCloud& cloud, const PlanSettings& settings,
-                                        const ServerConfig& config, const StopToken& stop) {
-  TabletopRequest request = settings.request;
-  request.keep_object_points = true;
-  const TabletopPlanner segmenter(settings.planner_config);
-  Result<PlanResult> segmented = segmenter.Plan(cloud, request, stop);
-  if (!segmented.ok()) return segmented.error();
-  PlanResult plan = std::move(segmented).value();
-  plan.grasps.clear();
-  const auto start = Clock::now();
-  std::vector<Eigen::Vector3f> all;
-  for (const auto& points : plan.object_points) all.insert(all.end(), points.begin(), points.end());
-  const PointCloud obstacles = PointCloud::Unorganized(std::move(all), cloud.frame_id);
-  for (std::size_t k = 0; k < plan.objects.size(); ++k) {
-    DetectedObject& object = plan.objects[k];
-    if (request.target_object_id && object.id != *request.target_object_id) continue;
-    const PointCloud points = PointCloud::Unorganized(plan.object_points[k], cloud.frame_id);
-    AntipodalRequest grasp_request;
-    grasp_request.object = &points;
-    grasp_request.scene = &obstacles;
-    grasp_request.support_plane_F = plan.support_plane;
-    grasp_request.gripper = request.gripper;
-    grasp_request.sensor_origin_F = request.sensor_origin_F;
-    grasp_request.object_id = object.id;
-    Result<AntipodalResult> grasps = SampleAntipodalGrasps(grasp_request, config.antipodal, stop);
-    if (!grasps.ok()) return grasps.error();
-    object.no_grasp_reason = grasps->grasps.empty() ? grasps->reason : "";
-    for (Grasp& g : grasps->grasps) plan.grasps.push_back(std::move(g));
-  }
-  RankAndCap(plan.grasps, request.max_grasps);
-  plan.timings.push_back({"antipodal", MillisecondsSince(start)});
-  plan.reason = plan.grasps.empty()
-                    ? (plan.objects.empty() ? plan.reason : "no antipodal grasp fits the gripper")
-                    : "";
-  return plan;
-}
-
-Result<PlanOutcome> PlanGenerative(const RgbdImages& images, const PlanSettings& settings,
-                                   const PipelineModels& models, const StopToken& stop) {
-  PlanOutcome out;
-  DepthPlanRequest request;
-  request.depth = &images.depth;
-  request.color = images.color ? &*images.color : nullptr;
-  request.intrinsics = images.intrinsics;
+Result<PlanOutcome> PlanGenerativeFrame(const RgbdImages& images, const PlanSettings& settings,
+                                        const PipelineModels& models, const StopToken& stop) {
+  GenerativeRequest request;
   request.gripper = settings.request.gripper;
   request.max_grasps = settings.request.max_grasps;
-  request.target_box = settings.request.target_image_box;
+  request.target.image_box = settings.request.target_image_box;
+  const ObjectDetector* detector = nullptr;
   if (!settings.target_class.empty()) {
     v1::Target by_class;
     by_class.set_class_name(settings.target_class);
     Result<TargetSpec> spec = ConvertTargetSpec(by_class, models, "target");
     if (!spec.ok()) return spec.error();
-    const auto start = Clock::now();
-    Result<FoundTarget> found = FindTargetInFrame(*spec, images, models, "target");
-    if (!found.ok()) return found.error();
-    out.detections = std::move(found->detections);
-    out.plan.timings.push_back({"detect", MillisecondsSince(start)});
-    if (!found->detection) {
-      out.plan.reason = "no '" + settings.target_class + "' detected";
-      return out;
-    }
-    request.target_box = found->detection->box;
+    request.target = std::move(spec).value();
+    detector = models.detector.get();
   }
-  Result<DepthPlanResult> planned = models.depth_planner().Plan(request, stop);
+  Result<GenerativePlanResult> planned =
+      PlanGenerative(images, request, models.depth_planner(), detector, stop);
   if (!planned.ok()) return planned.error();
-  out.plan.grasps = std::move(planned->grasps_C);
-  out.plan.timings.insert(out.plan.timings.end(), planned->timings.begin(), planned->timings.end());
-  out.plan.reason = planned->reason;
-  out.plan.input_points = static_cast<std::size_t>(
-      std::count_if(images.depth.depth_m.begin(), images.depth.depth_m.end(),
-                    [](float z) { return z > 0 && std::isfinite(z); }));
+  PlanOutcome out;
+  out.plan = std::move(planned->plan);
+  out.detections = std::move(planned->detections);
   return out;
 }
 
@@ -100,12 +42,8 @@ Result<PlanOutcome> PlanDetection(const RgbdImages& images, const PlanSettings& 
                                   const ServiceContext& service, const StopToken& stop) {
   Result<const ObjectDetector*> detector = RequireDetector(*service.models);
   if (!detector.ok()) return detector.error();
-  const ServerConfig& config = service.config;
-  DetectionPlannerConfig planner_config;
-  planner_config.segmentation = config.segmentation;
-  planner_config.antipodal = config.antipodal;
-  planner_config.threads = config.segmentation_threads;
-  const DetectionPlanner planner(**detector, service.models->segmentation_table, planner_config);
+  const DetectionPlanner planner(**detector, service.models->segmentation_table,
+                                 DetectionConfigFrom(service.config));
   DetectionPlanRequest request;
   request.target_class = settings.target_class;
   request.gripper = settings.request.gripper;
@@ -135,7 +73,7 @@ Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
     const double decode_ms = MillisecondsSince(decode_start);
     outcome = settings.route == PlanRoute::kDetection
                   ? PlanDetection(*images, settings, service, stop)
-                  : PlanGenerative(*images, settings, *service.models, stop);
+                  : PlanGenerativeFrame(*images, settings, *service.models, stop);
     if (!outcome.ok()) return outcome;
     outcome->frame_id = request.rgbd().depth().frame_id();
     outcome->decode_ms = decode_ms;
@@ -147,7 +85,8 @@ Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
     Result<PlanResult> plan =
         settings.route == PlanRoute::kBox
             ? TabletopPlanner(settings.planner_config).Plan(**cloud, settings.request, stop)
-            : PlanAntipodalOnCloud(**cloud, settings, service.config, stop);
+            : PlanTabletopAntipodal(**cloud, settings.request, settings.planner_config,
+                                    service.config.antipodal, stop);
     if (!plan.ok()) return plan.error();
     PlanOutcome out;
     out.plan = std::move(plan).value();

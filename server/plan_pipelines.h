@@ -9,7 +9,7 @@
 #include "core/common/result.h"
 #include "core/common/stop_token.h"
 #include "core/detection/object_detector.h"
-#include "core/planning/tabletop_planner.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/plan_request_conversion.h"
 #include "server/service_context.h"

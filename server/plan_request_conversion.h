@@ -14,7 +14,7 @@
 #include "core/object_segmentation/object_segmenter.h"
 
 #include "core/common/result.h"
-#include "core/planning/tabletop_planner.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/server_config.h"
 

@@ -8,7 +8,7 @@
 #include "core/arms/arm_selector.h"
 #include "core/detection/object_detector.h"
 
-#include "core/planning/tabletop_planner.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 
 namespace graspd::server {

@@ -14,11 +14,11 @@
 #include "core/generative/depth_grasp_planner.h"
 #include "core/grasp/gripper.h"
 #include "core/object_segmentation/object_segmenter.h"
-#include "core/planning/tabletop_planner.h"
+#include "core/pipelines/demonstration/demonstration_limits.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
 #include "core/registration/object_model_builder.h"
 #include "core/tracking/grasp_tracker.h"
 #include "server/capture/capture_config.h"
-#include "server/demonstration/demonstration_limits.h"
 #include "server/robot/robot_config.h"
 
 namespace graspd::server {

@@ -10,21 +10,16 @@
 #include "core/common/geometry.h"
 #include "core/common/result.h"
 #include "core/detection/object_detector.h"
+#include "core/detection/target_in_frame.h"
 #include "core/io/rgbd_image.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/pipeline_models.h"
 
 namespace graspd::server {
 
-struct TargetSpec {
-  std::string class_name;             // a detector class, or
-  std::optional<ImageBox> image_box;  // a fixed box
-};
-
-struct FoundTarget {
-  std::optional<Detection> detection;  // empty: not seen in this frame
-  std::vector<Detection> detections;   // everything the detector saw (class targets)
-};
+using graspd::FindTargetInFrame;
+using graspd::FoundTarget;
+using graspd::TargetSpec;
 
 // INVALID_ARGUMENT naming `field`.class_name / .image_box for an empty or
 // unknown class or an empty box, or no target at all; FAILED_PRECONDITION for
@@ -32,8 +27,8 @@ struct FoundTarget {
 Result<TargetSpec> ConvertTargetSpec(const v1::Target& target, const PipelineModels& models,
                                      const std::string& field);
 
-// A box target is "seen" when it lies inside the image (else INVALID_ARGUMENT
-// naming `field`.image_box); a class target needs the colour image.
+// core's FindTargetInFrame with the loaded detector; FAILED_PRECONDITION for a
+// class target when none is loaded.
 Result<FoundTarget> FindTargetInFrame(const TargetSpec& target, const RgbdImages& images,
                                       const PipelineModels& models, const std::string& field);
 

@@ -6,8 +6,6 @@
 #include <vector>
 
 #include "core/common/stage_timing.h"
-#include "core/generative/depth_checks.h"
-#include "core/generative/depth_grasp_planner.h"
 #include "proto/convert/pose_conversion.h"
 #include "server/plan_request_conversion.h"
 #include "server/plan_response_conversion.h"
@@ -39,17 +37,19 @@ Result<TrackGraspSession> TrackGraspSession::Create(const v1::TrackGraspSetup& s
                                                     std::shared_ptr<const PipelineModels> models) {
   TrackGraspSession s;
   s.models_ = std::move(models);
+  GraspTrackingSetup tracking_setup;
   Result<TargetSpec> target = ConvertTargetSpec(setup.target(), *s.models_, "setup.target");
   if (!target.ok()) return target.error();
-  s.target_ = std::move(target).value();
+  tracking_setup.target = std::move(target).value();
   Result<Gripper> gripper = ConvertGripper(setup.gripper(), config.default_gripper);
   if (!gripper.ok()) {
     Error e = gripper.error();
     e.field = "setup." + e.field;
     return e;
   }
-  s.gripper_ = *gripper;
-  GraspTrackerConfig tracking = config.tracking;
+  tracking_setup.gripper = *gripper;
+  GraspTrackerConfig& tracking = tracking_setup.tracking;
+  tracking = config.tracking;
   const v1::TrackingOptions& o = setup.options();
   OverrideWindow(o.far_window(), tracking.far_window);
   OverrideWindow(o.near_window(), tracking.near_window);
@@ -69,11 +69,12 @@ Result<TrackGraspSession> TrackGraspSession::Create(const v1::TrackGraspSetup& s
     if (!normal.allFinite() || normal.norm() < 1e-9 || !std::isfinite(setup.table_plane().d_m())) {
       return InvalidArgument("setup.table_plane", "normal must be finite and non-zero");
     }
-    s.table_W_ = Plane{normal.normalized(), setup.table_plane().d_m() / normal.norm()};
+    tracking_setup.table_W = Plane{normal.normalized(), setup.table_plane().d_m() / normal.norm()};
   }
-  s.tracker_.emplace(tracking);
+  tracking_setup.crop_to_target = setup.crop_to_target();
   s.world_frame_id_ = setup.world_frame_id();
-  s.crop_to_target_ = setup.crop_to_target();
+  s.pipeline_.emplace(std::move(tracking_setup), s.models_->depth_planner(),
+                      s.models_->detector.get());
   return s;
 }
 
@@ -85,39 +86,16 @@ Result<v1::TrackGraspResponse> TrackGraspSession::AddFrame(const v1::TrackFrame&
   if (!X_WC.ok()) return X_WC.error();
   Result<RgbdImages> images = DecodeRgbdFrame(frame.rgbd(), "frame.rgbd");
   if (!images.ok()) return images.error();
-  Result<FoundTarget> found = FindTargetInFrame(target_, *images, *models_, "setup.target");
-  if (!found.ok()) return found.error();
-
-  TrackedFrame tracked;
-  tracked.time_s = frame.time_s();
-  tracked.camera_to_table_m = table_W_ ? std::abs(table_W_->SignedDistance(X_WC->translation()))
-                                       : MedianValidDepth(images->depth.depth_m);
-  response.set_camera_to_table_m(tracked.camera_to_table_m);
-  if (found->detection) {
-    ToProtoImageBox(found->detection->box, *response.mutable_target_box());
-    DepthPlanRequest request;
-    request.depth = &images->depth;
-    request.color = images->color ? &*images->color : nullptr;
-    request.intrinsics = images->intrinsics;
-    request.target_box = found->detection->box;
-    request.gripper = gripper_;
-    request.max_grasps = 1;
-    request.crop_to_target = crop_to_target_;
-    Result<DepthPlanResult> planned = models_->depth_planner().Plan(request);
-    if (!planned.ok()) return planned.error();
-    if (!planned->grasps_C.empty()) {
-      Grasp g = planned->grasps_C.front();
-      g.X_FG = *X_WC * g.X_FG;
-      ToProtoGrasp(g, world_frame_id_, *response.mutable_frame_grasp());
-      tracked.best_grasp_W = std::move(g);
-    } else {
-      response.set_reason(planned->reason);
-    }
-  } else {
-    response.set_reason("the target was not found in this frame");
+  Result<TrackedFrameResult> tracked =
+      pipeline_->AddFrame(*images, *X_WC, frame.time_s(), "setup.target");
+  if (!tracked.ok()) return tracked.error();
+  response.set_camera_to_table_m(tracked->camera_to_table_m);
+  if (tracked->target_box) ToProtoImageBox(*tracked->target_box, *response.mutable_target_box());
+  if (tracked->frame_grasp_W) {
+    ToProtoGrasp(*tracked->frame_grasp_W, world_frame_id_, *response.mutable_frame_grasp());
   }
-  Result<TrackUpdate> update = tracker_->Add(tracked);
-  if (!update.ok()) return update.error();
+  response.set_reason(tracked->reason);
+  const TrackUpdate* update = &tracked->update;
   response.set_state(ToProto(update->state));
   if (update->averaged_W) {
     ToProtoGrasp(*update->averaged_W, world_frame_id_, *response.mutable_averaged_grasp());

@@ -1,19 +1,15 @@
 #pragma once
-// One TrackGrasp session (pipeline C in closed loop): per frame the target is
-// found (detector class or fixed box), the depth planner (network or
-// analytic) plans on the whole image with its output masked to the target's
-// box, the best grasp is brought into the world frame by the camera pose and
-// fed to a GraspTracker, whose average and state are the answer. The camera's
-// distance to the table (the set-up's plane, else the median depth of the
-// frame) picks the averaging window. Not thread-safe: its stream's strand only.
+// One TrackGrasp session: converts the set-up and each frame from the API and
+// runs core's GraspTrackingPipeline (core/pipelines/generative/
+// generative_pipeline.h, pipeline C in closed loop). Not thread-safe: its
+// stream's strand only.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "core/common/result.h"
-#include "core/grasp/gripper.h"
-#include "core/tracking/grasp_tracker.h"
+#include "core/pipelines/generative/generative_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/server_config.h"
 #include "server/target_finder.h"
@@ -36,13 +32,9 @@ class TrackGraspSession {
  private:
   TrackGraspSession() = default;
 
-  std::shared_ptr<const PipelineModels> models_;
-  TargetSpec target_;
-  Gripper gripper_;
-  std::optional<Plane> table_W_;
+  std::shared_ptr<const PipelineModels> models_;  // outlives pipeline_'s references
   std::string world_frame_id_;
-  bool crop_to_target_ = false;
-  std::optional<GraspTracker> tracker_;
+  std::optional<GraspTrackingPipeline> pipeline_;
   std::uint32_t frame_index_ = 0;
 };
 

@@ -23,7 +23,7 @@ target_precompile_headers(graspd_test_support PRIVATE
 
 # Real clouds read with graspd's reader; PCL for oracle tests (PCL by components).
 add_library(graspd_test_clouds STATIC support/real_clouds.cc)
-target_link_libraries(graspd_test_clouds PUBLIC graspd_test_support graspd_core_io)
+target_link_libraries(graspd_test_clouds PUBLIC graspd_test_support graspd_core_io graspd_core_cloud)
 graspd_target_warnings(graspd_test_clouds)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters segmentation sample_consensus)
 add_library(graspd_pcl_oracle INTERFACE)
@@ -39,3 +39,6 @@ add_subdirectory(sim)
 add_subdirectory(deploy)
 
 add_test(NAME clang_format_check COMMAND bash ${GRASPD_ROOT}/scripts/check_format.sh)
+
+# tools/check_layering.py on a tiny CMake project (violations found, a clean project passes).
+add_test(NAME check_layering_test COMMAND python3 ${GRASPD_ROOT}/tests/tools/check_layering_test.py)

@@ -16,7 +16,6 @@
 namespace graspd {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 // Samples evaluated between polls of the stop token (a few hundred hands).
 constexpr int kSamplesPerStopCheck = 16;
 
@@ -124,11 +123,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   if (auto e = ValidateRequest(request)) return *e;
   if (auto e = ValidateConfig(config)) return *e;
   AntipodalResult result;
-  auto stage_start = Clock::now();
-  auto end_stage = [&](const char* name) {
-    result.timings.push_back({name, MillisecondsSince(stage_start)});
-    stage_start = Clock::now();
-  };
+  StageClock clock(result.timings);
 
   // --- Object points, support side, obstacles.
   const std::vector<Eigen::Vector3f> object =
@@ -219,7 +214,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   }
   std::unique_ptr<PointKdTree> obstacle_tree;
   if (!obstacles.empty()) obstacle_tree = std::make_unique<PointKdTree>(obstacles);
-  end_stage("prepare");
+  clock.Lap("prepare");
   if (auto e = stop.Check("normals")) return *e;
 
   // --- Normals.
@@ -228,7 +223,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   orientation.away_from_reference = sensor_inside;
   // Computed on first use: only near the samples and at the contacts.
   LazySurfaceNormals normals(object_tree, object, config.normal_radius_m, orientation);
-  end_stage("normals");
+  clock.Lap("normals");
   if (auto e = stop.Check("sampling")) return *e;
 
   // --- Samples: the first num_samples points, in seeded order, with a normal.
@@ -239,7 +234,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
     if (samples.size() >= static_cast<std::size_t>(config.num_samples)) break;
     if (HasNormal(normals[i])) samples.push_back(i);
   }
-  end_stage("sampling");
+  clock.Lap("sampling");
 
   // --- Hands.
   HandEvaluator evaluator(params, object, normals, object_tree,
@@ -261,7 +256,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   result.rejected_too_few_points = counters.too_few;
   result.rejected_not_antipodal = counters.not_antipodal;
   result.rejected_too_wide = counters.too_wide;
-  end_stage("evaluation");
+  clock.Lap("evaluation");
   if (auto e = stop.Check("ranking")) return *e;
 
   // --- Ranking.
@@ -287,7 +282,7 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
                                       "normal_radius_m)"
                                     : NoGraspReason(result);
   }
-  end_stage("ranking");
+  clock.Lap("ranking");
   return result;
 }
 

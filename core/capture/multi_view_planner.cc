@@ -7,6 +7,7 @@
 #include "core/antipodal/antipodal_grasp_sampler.h"
 #include "core/capture/virtual_depth_camera.h"
 #include "core/capture/virtual_views.h"
+#include "core/grasp/rank_grasps.h"
 
 namespace graspd {
 namespace {
@@ -172,8 +173,7 @@ Result<MultiViewPlan> PlanMultiView(const PointCloud& object_W, const Plane& gro
     if (!out.grasps_W.empty()) plan.grasps_W.push_back(out.grasps_W.front());
     plan.views.push_back(std::move(out));
   }
-  std::stable_sort(plan.grasps_W.begin(), plan.grasps_W.end(),
-                   [](const Grasp& a, const Grasp& b) { return a.score > b.score; });
+  RankGrasps(plan.grasps_W);
   plan.timings = {{"render", render_ms}, {"inpaint", inpaint_ms}, {"plan", plan_ms}};
   if (plan.grasps_W.empty()) plan.reason = "no view gave a grasp clear of the ground plane";
   return plan;

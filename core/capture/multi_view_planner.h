@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "core/capture/capture_pipeline.h"
+#include "core/capture/sfm/capture_types.h"
 #include "core/cloud/point_cloud.h"
 #include "core/common/geometry.h"
 #include "core/common/result.h"
@@ -31,6 +31,30 @@
 #include "core/grasp/gripper.h"
 
 namespace graspd {
+
+struct VirtualViewOptions {
+  int view_count = 9;  // 1 top-down + (view_count - 1) at 45° around it
+  double tilt_deg = 45.0;
+  PinholeIntrinsics intrinsics{1032, 772, 1122.0, 1122.0, 511.5, 384.0};  // PhoXi M
+  double distance_margin = 1.5;  // camera distance = margin x the distance that fits the object
+  int max_grasps_per_view = 4;
+  // Added with the implementation:
+  int splat_radius_px = -1;  // half-side of each point's square; -1 = from the point spacing
+  int close_radius_px = -1;  // silhouette closing (holes to inpaint); -1 = from the spacing
+  std::size_t planner_candidates = 16;   // grasps asked of the planner per view
+  double below_plane_tolerance_m = 0.0;  // a gripper corner this far below the plane still passes
+};
+
+struct CaptureViewGrasps {
+  std::string view;              // "top", "side_000", "side_045", ...
+  Pose X_WC = Pose::Identity();  // the virtual camera (OpenCV axes)
+  std::size_t candidates = 0;
+  std::size_t rejected_below_plane = 0;
+  std::vector<Grasp> grasps_W;  // kept, best first
+  std::string reason;
+  double render_ms = 0, inpaint_ms = 0, plan_ms = 0;  // this view's stages
+  std::size_t hole_pixels = 0;                        // inpainted
+};
 
 bool GripperReachesBelowPlane(const Grasp& grasp_W, const Gripper& gripper, const Plane& ground_W,
                               double tolerance_m = 0.0);

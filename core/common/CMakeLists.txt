@@ -1,3 +1,3 @@
 graspd_library(graspd_core_common
-  SOURCES result.cc ../cloud/point_cloud.cc
+  SOURCES result.cc
   PUBLIC_DEPS Eigen3::Eigen)

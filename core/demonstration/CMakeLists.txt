@@ -3,7 +3,5 @@
 graspd_library(graspd_core_demonstration
   SOURCES
     contact_map.cc
-    demonstration_analyzer.cc
-    demonstration_validation.cc
     part_contact.cc
   PUBLIC_DEPS graspd_core_common graspd_core_mesh)

@@ -34,13 +34,13 @@ class AnalyticDepthPlanner final : public DepthGraspPlanner {
                                         const StopToken& stop) const {
     if (MaybeError e = ValidateDepthPlanRequest(request, false)) return *e;
     DepthPlanResult result;
-    auto t = std::chrono::steady_clock::now();
+    StageClock clock(result.timings);
     const PlanRegion region = ChoosePlanRegion(request, RegionPolicy{});
     const cv::Mat depth = InpaintDepthHoles(DepthMat(*request.depth)(ToRect(region.crop)));
-    result.timings.push_back({"preprocess", MillisecondsSince(t)});
+    clock.Lap("preprocess");
     if (MaybeError e = stop.Check("maps")) return *e;
 
-    t = std::chrono::steady_clock::now();
+    clock.Restart();
     AnalyticMapOptions options;
     // The gripper's widest opening in pixels at the scene's median depth.
     const double z = cv::mean(depth)[0];
@@ -53,10 +53,10 @@ class AnalyticDepthPlanner final : public DepthGraspPlanner {
     const AnalyticMaps maps = ComputeAnalyticMaps(depth, options);
     cv::Mat quality;
     cv::GaussianBlur(maps.quality, quality, cv::Size(0, 0), 2.0, 2.0, cv::BORDER_REPLICATE);
-    result.timings.push_back({"maps", MillisecondsSince(t)});
+    clock.Lap("maps");
     if (MaybeError e = stop.Check("peaks")) return *e;
 
-    t = std::chrono::steady_clock::now();
+    clock.Restart();
     MapGraspOptions grasp_options;
     grasp_options.peaks.min_distance_px = 10;
     grasp_options.peaks.threshold = 0.05f;
@@ -66,7 +66,7 @@ class AnalyticDepthPlanner final : public DepthGraspPlanner {
         GraspsFromMaps(GraspMapsView{ViewOfFloatMat(quality), ViewOfFloatMat(maps.angle_rad),
                                      ViewOfFloatMat(maps.width_px)},
                        region, request, grasp_options, name_, &result.reason);
-    result.timings.push_back({"peaks", MillisecondsSince(t)});
+    clock.Lap("peaks");
     return result;
   }
 

@@ -169,7 +169,7 @@ class GenerativePlanner final : public DepthGraspPlanner {
                                         const StopToken& stop) const {
     if (MaybeError e = ValidateDepthPlanRequest(request, card_.NeedsColour())) return *e;
     DepthPlanResult result;
-    auto t = std::chrono::steady_clock::now();
+    StageClock clock(result.timings);
     const PlanRegion region =
         ChoosePlanRegion(request, RegionPolicy{card_.input_width_px, card_.input_height_px,
                                                card_.any_input_size, card_.size_multiple});
@@ -179,16 +179,16 @@ class GenerativePlanner final : public DepthGraspPlanner {
     cv::Mat rgb;
     if (card_.NeedsColour()) rgb = ResizeTo(ColourMat(*request.color)(crop), map_size);
     const cv::Mat blob = MakeBlob(card_, depth, rgb);
-    result.timings.push_back({"preprocess", MillisecondsSince(t)});
+    clock.Lap("preprocess");
     if (MaybeError e = stop.Check("forward")) return *e;
 
-    t = std::chrono::steady_clock::now();
+    clock.Restart();
     Result<std::vector<cv::Mat>> out = Forward(blob);
     if (!out.ok()) return out.error();
-    result.timings.push_back({"forward", MillisecondsSince(t)});
+    clock.Lap("forward");
     if (MaybeError e = stop.Check("peaks")) return *e;
 
-    t = std::chrono::steady_clock::now();
+    clock.Restart();
     auto plane = [&](int i) { return cv::Mat(map_size, CV_32F, (*out)[i].ptr<float>()); };
     cv::Mat angle(map_size, CV_32F);
     const cv::Mat cos2 = plane(1), sin2 = plane(2);
@@ -209,7 +209,7 @@ class GenerativePlanner final : public DepthGraspPlanner {
     result.grasps_C = GraspsFromMaps(
         GraspMapsView{ViewOfFloatMat(quality), ViewOfFloatMat(angle), ViewOfFloatMat(width)},
         region, request, options, name_, &result.reason);
-    result.timings.push_back({"peaks", MillisecondsSince(t)});
+    clock.Lap("peaks");
     return result;
   }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/grasp/rank_grasps.h"
+
 namespace graspd {
 namespace {
 
@@ -75,8 +77,7 @@ BoxGraspResult PlanBoxGrasps(const BoxGraspInput& in, const Gripper& gripper) {
     g.score = std::clamp(0.5 * room + 0.5 * facing, 0.0, 1.0);
     result.grasps.push_back(g);
   }
-  std::stable_sort(result.grasps.begin(), result.grasps.end(),
-                   [](const Grasp& a, const Grasp& b) { return a.score > b.score; });
+  RankGrasps(result.grasps);
   if (result.grasps.empty()) {
     result.no_grasp_reason = "object is " + Centimetres(candidates[0].extent) +
                              " across its narrowest side; with the " +

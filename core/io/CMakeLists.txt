@@ -17,6 +17,6 @@ graspd_library(graspd_core_io
     ply_reader.cc
     ply_writer.cc
     rgbd_image.cc
-  PUBLIC_DEPS graspd_core_common
+  PUBLIC_DEPS graspd_core_cloud graspd_core_common
   PRIVATE_DEPS opencv_core opencv_imgcodecs)
 target_include_directories(graspd_core_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -4,7 +4,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search registration)
 
 graspd_library(graspd_core_registration
   SOURCES object_model_builder.cc icp_matcher.cc voxel_model.cc
-  PUBLIC_DEPS graspd_core_common
+  PUBLIC_DEPS graspd_core_cloud graspd_core_common
   PRIVATE_DEPS graspd_core_segmentation ${PCL_LIBRARIES})
 target_include_directories(graspd_core_registration SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(graspd_core_registration PRIVATE ${PCL_DEFINITIONS})

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "core/capture/capture_types.h"
+#include "core/capture/sfm/capture_types.h"
 #include "core/common/result.h"
 #include "core/common/stop_token.h"
 #include "server/capture/capture_request.h"

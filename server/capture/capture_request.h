@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "core/capture/capture_files.h"
-#include "core/capture/capture_pipeline.h"
+#include "core/capture/files/capture_files.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #include "core/common/result.h"
 #include "graspd/v1/capture_service.pb.h"
 #include "server/server_config.h"

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/capture/capture_pipeline.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #include "graspd/v1/capture_service.pb.h"
 
 namespace graspd::server {

@@ -6,7 +6,7 @@
 // answers with the result and ends the stream OK.
 
 #include "graspd/v1/demonstration_service.pb.h"
-#include "server/demonstration/demonstration_limits.h"
+#include "core/pipelines/demonstration/demonstration_limits.h"
 #include "server/demonstration/demonstration_stream.h"
 #include "server/strand_stream_reactor.h"
 

@@ -1,9 +1,9 @@
 #pragma once
 // Session outcomes → graspd.v1 responses. Thread-safe (pure functions).
 
-#include "core/demonstration/demonstration_analyzer.h"
+#include "core/pipelines/demonstration/demonstration_analyzer.h"
 #include "graspd/v1/demonstration_service.pb.h"
-#include "server/demonstration/demonstration_session.h"
+#include "core/pipelines/demonstration/demonstration_pipeline.h"
 
 namespace graspd::server {
 

@@ -7,7 +7,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include "graspd/v1/demonstration_service.grpc.pb.h"
-#include "server/demonstration/demonstration_limits.h"
+#include "core/pipelines/demonstration/demonstration_limits.h"
 #include "server/service_context.h"
 
 namespace graspd::server {

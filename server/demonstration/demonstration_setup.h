@@ -15,37 +15,10 @@
 
 #include "core/common/geometry.h"
 #include "core/common/result.h"
-#include "core/demonstration/demonstration_analyzer.h"
-#include "core/markers/aruco_marker_tracker.h"
+#include "core/pipelines/demonstration/demonstration_pipeline.h"
 #include "graspd/v1/demonstration_service.pb.h"
-#include "server/demonstration/demonstration_limits.h"
 
 namespace graspd::server {
-
-enum class PoseSourceKind { kMarkers, kMocap };
-
-struct SessionPart {
-  std::string name;
-  int marker_id = 0;
-  Pose X_MP = Pose::Identity();       // part P in its marker M
-  std::vector<Eigen::Vector3f> p_PM;  // model points, part frame, m
-  double surface_area_m2 = 0.0;
-};
-
-struct SessionGlove {
-  int marker_id = 0;
-  Pose X_MG = Pose::Identity();  // glove G in its marker M
-  std::vector<std::string> finger_names;
-};
-
-struct SessionSetup {
-  std::string frame_id = "camera";
-  PoseSourceKind source = PoseSourceKind::kMarkers;
-  std::optional<ArucoMarkerTracker> tracker;  // kMarkers only
-  std::vector<SessionPart> parts;
-  std::optional<SessionGlove> glove;
-  DemonstrationConfig config;
-};
 
 Result<SessionSetup> ConvertDemonstrationSetup(const v1::DemonstrationSetup& setup,
                                                const DemonstrationLimits& limits);

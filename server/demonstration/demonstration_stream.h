@@ -15,8 +15,8 @@
 
 #include "core/common/result.h"
 #include "graspd/v1/demonstration_service.pb.h"
-#include "server/demonstration/demonstration_limits.h"
-#include "server/demonstration/demonstration_session.h"
+#include "core/pipelines/demonstration/demonstration_limits.h"
+#include "core/pipelines/demonstration/demonstration_pipeline.h"
 
 namespace graspd::server {
 

@@ -15,5 +15,6 @@ add_subdirectory(registration)
 add_subdirectory(arms)
 add_subdirectory(tracking)
 add_subdirectory(generative)
-add_subdirectory(detection_planning)
+
 add_subdirectory(capture)
+add_subdirectory(pipelines)

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/capture/capture_files.h"
+#include "core/capture/files/capture_files.h"
 #include "core/io/cloud_file.h"
 #include "graspd/v1/capture_service.grpc.pb.h"
 #include "server/capture/capture_service.h"

@@ -1,6 +1,6 @@
 #include "tests/support/phone_capture.h"
 
-#include "core/capture/capture_files.h"
+#include "core/capture/files/capture_files.h"
 #include "tests/support/test_data.h"
 
 namespace graspd::testing {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/capture/capture_types.h"
+#include "core/capture/sfm/capture_types.h"
 #include "core/common/result.h"
 
 namespace graspd::testing {

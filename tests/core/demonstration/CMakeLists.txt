@@ -1,5 +1,4 @@
-# core/demonstration tests: equalization, part-to-part contact against brute
-# force, the analyzer on hand-built scenes, and input validation.
-foreach(name contact_map part_contact demonstration_analyzer demonstration_validation)
+# core/demonstration tests: equalization and part-to-part contact against brute force.
+foreach(name contact_map part_contact)
   graspd_test(${name}_test SOURCES ${name}_test.cc DEPS graspd_core_demonstration)
 endforeach()

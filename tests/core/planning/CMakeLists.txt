@@ -1,4 +1,2 @@
-graspd_test(tabletop_planner_test SOURCES tabletop_planner_test.cc
-  DEPS graspd_core_planning graspd_test_clouds graspd_pcl_oracle)
 graspd_test(organized_projection_test SOURCES organized_projection_test.cc
   DEPS graspd_core_planning graspd_test_clouds)

@@ -10,7 +10,6 @@ target_link_libraries(graspd_demonstration_test_support
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_aruco)
 graspd_target_warnings(graspd_demonstration_test_support)
 
-graspd_test(glove_track_test SOURCES glove_track_test.cc DEPS graspd_server_demonstration)
 graspd_test(airplane_assembly_test SOURCES airplane_assembly_test.cc
             DEPS graspd_server_test_support graspd_demonstration_test_support)
 graspd_test(manipnet_cup_test SOURCES manipnet_cup_test.cc
