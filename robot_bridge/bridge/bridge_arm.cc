@@ -9,7 +9,7 @@ Pose BridgeArm::X_GF() const { return safety.X_FT.inverse(); }
 
 ArmDescription BridgeArm::Describe() {
   UrJointVector q = config.home_q;
-  if (Result<ur::UrState> state = arm->State(); state.ok()) q = state->actual_q;
+  if (Result<ArmState> state = arm->State(); state.ok()) q = state->actual_q;
   ArmDescription d;
   d.name = config.name;
   d.X_WBase = config.X_WBase;

@@ -15,19 +15,19 @@ std::int64_t NowMs() {
   return std::chrono::duration_cast<milliseconds>(Clock::now().time_since_epoch()).count();
 }
 
-v1::ArmStatus StatusOf(const ur::UrState& state) {
-  switch (state.safety_mode) {
-    case ur::SafetyMode::kNormal:
-    case ur::SafetyMode::kReduced:
+v1::ArmStatus StatusOf(const ArmState& state) {
+  switch (state.safety) {
+    case ArmSafety::kNormal:
+    case ArmSafety::kReduced:
       return v1::ARM_STATUS_READY;
-    case ur::SafetyMode::kProtectiveStop:
+    case ArmSafety::kProtectiveStop:
       return v1::ARM_STATUS_PROTECTIVE_STOP;
-    case ur::SafetyMode::kSystemEmergencyStop:
-    case ur::SafetyMode::kRobotEmergencyStop:
+    case ArmSafety::kEmergencyStop:
       return v1::ARM_STATUS_EMERGENCY_STOP;
-    default:
+    case ArmSafety::kOther:
       return v1::ARM_STATUS_PROTECTIVE_STOP;
   }
+  return v1::ARM_STATUS_PROTECTIVE_STOP;
 }
 
 }  // namespace
@@ -135,15 +135,15 @@ std::vector<v1::ArmState> BridgeSession::ArmStates() {
   for (auto& bridge_arm : arms_) {
     v1::ArmState& s = states.emplace_back();
     s.set_arm(bridge_arm->config.name);
-    Result<ur::UrState> state = bridge_arm->arm->State();
+    Result<ArmState> state = bridge_arm->arm->State();
     if (!state.ok()) {
       s.set_status(v1::ARM_STATUS_DISCONNECTED);
       continue;
     }
     for (double q : state->actual_q) s.add_joint_positions_rad(q);
     ToProtoPose(ToolPoseInWorld(bridge_arm->safety, state->actual_q), *s.mutable_tool_pose());
-    s.set_robot_mode(ur::RobotModeName(state->robot_mode));
-    s.set_safety_mode(ur::SafetyModeName(state->safety_mode));
+    s.set_robot_mode(state->robot_mode);
+    s.set_safety_mode(state->safety_mode);
     v1::ArmStatus status = StatusOf(*state);
     if (status == v1::ARM_STATUS_READY && job_running_.load()) status = v1::ARM_STATUS_BUSY;
     if (estop) status = v1::ARM_STATUS_EMERGENCY_STOP;

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "core/common/result.h"
+#include "robot_bridge/motion/arm_state.h"
 #include "robot_bridge/motion/joint_trajectory.h"
-#include "robot_bridge/ur/ur_types.h"
 
 namespace graspd {
 
@@ -23,7 +23,7 @@ class ArmController {
   virtual ~ArmController() = default;
   virtual const std::string& name() const = 0;
   // The latest state sample; kFailedPrecondition when none arrived recently.
-  virtual Result<ur::UrState> State() = 0;
+  virtual Result<ArmState> State() = 0;
   // Power on, release brakes, start the control program and wait until it is
   // connected; a no-op when already ready.
   virtual MaybeError EnsureReady(std::chrono::milliseconds timeout) = 0;

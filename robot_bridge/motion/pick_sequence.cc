@@ -136,7 +136,7 @@ MaybeError PickSequence::Run(const PickJobSpec& job, const ProgressFn& progress,
   bool any_attempted = false;
   for (index = 0; index < job.grasps_W.size(); ++index) {
     if (stop.load()) return fail(Stopped());
-    Result<ur::UrState> state = arm_.State();
+    Result<ArmState> state = arm_.State();
     if (!state.ok()) return fail(state.error());
     const std::string field = "grasps_W[" + std::to_string(index) + "]";
     Result<PickPlan> plan =

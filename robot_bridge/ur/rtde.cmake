@@ -11,7 +11,8 @@ graspd_library(graspd_bridge_dashboard
 # target names resolve at generate time).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/external_control.cmake)
   graspd_library(graspd_bridge_ur_arm
-    SOURCES ur_arm_controller.cc
+    SOURCES ur_arm_controller.cc ur_arm_state.cc
     PUBLIC_DEPS graspd_bridge_rtde graspd_bridge_dashboard graspd_bridge_external_control
-                graspd_bridge_primary graspd_core_common Threads::Threads)
+                graspd_bridge_primary graspd_bridge_motion graspd_bridge_ur_types graspd_core_common
+                Threads::Threads)
 endif()

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "robot_bridge/ur/primary_client.h"
+#include "robot_bridge/ur/ur_arm_state.h"
 
 namespace graspd::ur {
 namespace {
@@ -93,7 +94,7 @@ void UrArmController::ReadStates() {
   }
 }
 
-Result<UrState> UrArmController::State() {
+Result<UrState> UrArmController::LatestUrState() {
   std::lock_guard<std::mutex> lock(mu_);
   if (!latest_ || Clock::now() - latest_at_ > config_.state_max_age) {
     return NotReady(rtde_connected_ ? "no RTDE state in the last " +
@@ -101,6 +102,12 @@ Result<UrState> UrArmController::State() {
                                     : "RTDE not connected");
   }
   return *latest_;
+}
+
+Result<ArmState> UrArmController::State() {
+  Result<UrState> state = LatestUrState();
+  if (!state.ok()) return state.error();
+  return ToArmState(*state);
 }
 
 std::string UrArmController::controller_version() {
@@ -197,7 +204,7 @@ MaybeError UrArmController::UnlockProtectiveStop(milliseconds timeout) {
 MaybeError UrArmController::Execute(const JointTrajectory& trajectory,
                                     const std::atomic<bool>& stop) {
   if (!external_control_->robot_connected()) return NotReady("robot program not connected");
-  auto state = State();
+  auto state = LatestUrState();
   if (!state.ok()) return state.error();
   if (state->safety_mode == SafetyMode::kProtectiveStop) return NotReady("protective stop");
   if (trajectory.empty()) return InvalidArgument("trajectory", "no waypoints");

@@ -5,8 +5,9 @@
 //   Dashboard (29999)       power on and brake release in EnsureReady;
 //   primary / secondary     ExternalControl's control script is sent there;
 //   external control        the program connects back; trajectories go over it.
-// State(): kFailedPrecondition when no sample arrived in the last
-// state_max_age (RTDE disconnected or silent). EnsureReady: fails with
+// LatestUrState(): the latest RTDE sample; kFailedPrecondition when none
+// arrived in the last state_max_age (RTDE disconnected or silent). State():
+// the same sample as an ArmState (ToArmState, ur_arm_state.h). EnsureReady: fails with
 // "protective stop" while the controller reports one (a person must inspect
 // and unlock it), otherwise powers on and releases the brakes when the arm is
 // not RUNNING, waits for RUNNING over RTDE, and (re)starts the program when it
@@ -35,6 +36,7 @@
 #include "robot_bridge/ur/dashboard_client.h"
 #include "robot_bridge/ur/external_control.h"
 #include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/ur/ur_types.h"
 
 namespace graspd::ur {
 
@@ -62,7 +64,8 @@ class UrArmController : public graspd::ArmController {
   UrArmController& operator=(const UrArmController&) = delete;
 
   const std::string& name() const override { return config_.name; }
-  Result<UrState> State() override;
+  Result<ArmState> State() override;
+  Result<UrState> LatestUrState();
   MaybeError EnsureReady(std::chrono::milliseconds timeout) override;
   MaybeError Execute(const JointTrajectory& trajectory, const std::atomic<bool>& stop) override;
   void Stop() override;

@@ -19,11 +19,11 @@ const JointVector kHome{0, -1.5708, 1.5708, -1.5708, -1.5708, 0};
 class RecordingArm : public ArmController {
  public:
   const std::string& name() const override { return name_; }
-  Result<ur::UrState> State() override {
-    ur::UrState state;
+  Result<ArmState> State() override {
+    ArmState state;
     state.actual_q = q_;
     state.target_q = q_;
-    state.robot_mode = ur::RobotMode::kRunning;
+    state.robot_mode = "RUNNING";
     state.program_running = true;
     return state;
   }

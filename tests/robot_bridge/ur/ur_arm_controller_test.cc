@@ -61,7 +61,7 @@ TEST(UrArmControllerTest, EnsureReadyPowersOnReleasesBrakesAndConnectsTheProgram
   ASSERT_TRUE(cell.ok());
   EXPECT_EQ(cell.arm->name(), "left");
   ASSERT_FALSE(cell.arm->EnsureReady(kReady));
-  auto state = cell.arm->State();
+  auto state = cell.arm->LatestUrState();
   ASSERT_TRUE(state.ok()) << state.error().ToString();
   EXPECT_EQ(state->robot_mode, RobotMode::kRunning);
   EXPECT_TRUE(cell.sim->program_running());
@@ -79,7 +79,7 @@ TEST(UrArmControllerTest, ExecuteFollowsAShortTrajectory) {
   EXPECT_EQ(cell.arm->Execute(MoveJoint0({}, 0.1, 0.2), stop)->message,
             "robot program not connected");
   ASSERT_FALSE(cell.arm->EnsureReady(kReady));
-  const UrState before = cell.arm->State().value();
+  const UrState before = cell.arm->LatestUrState().value();
   const JointTrajectory trajectory = MoveJoint0(before, 0.2, 0.3);
   MaybeError error = cell.arm->Execute(trajectory, stop);
   ASSERT_FALSE(error) << error->ToString();
@@ -91,7 +91,7 @@ TEST(UrArmControllerTest, ProtectiveStopFailsTheMotionAndBlocksEnsureReadyUntilU
   Cell cell;
   ASSERT_TRUE(cell.ok());
   ASSERT_FALSE(cell.arm->EnsureReady(kReady));
-  const UrState before = cell.arm->State().value();
+  const UrState before = cell.arm->LatestUrState().value();
   std::atomic<bool> stop{false};
   std::thread fault([&] {
     std::this_thread::sleep_for(milliseconds(200));
@@ -112,7 +112,7 @@ TEST(UrArmControllerTest, ProtectiveStopFailsTheMotionAndBlocksEnsureReadyUntilU
   EXPECT_EQ(cell.sim->arm().Snapshot().safety_mode, SafetyMode::kNormal);
   MaybeError ready = cell.arm->EnsureReady(kReady);
   ASSERT_FALSE(ready) << ready->ToString();
-  const UrState now = cell.arm->State().value();
+  const UrState now = cell.arm->LatestUrState().value();
   MaybeError moved = cell.arm->Execute(MoveJoint0(now, -0.1, 0.2), stop);
   EXPECT_FALSE(moved) << moved->ToString();
 }
@@ -121,7 +121,7 @@ TEST(UrArmControllerTest, StopFlagStopsTheArmAndCancels) {
   Cell cell;
   ASSERT_TRUE(cell.ok());
   ASSERT_FALSE(cell.arm->EnsureReady(kReady));
-  const UrState before = cell.arm->State().value();
+  const UrState before = cell.arm->LatestUrState().value();
   std::atomic<bool> stop{false};
   std::thread stopper([&] {
     std::this_thread::sleep_for(milliseconds(200));
@@ -141,7 +141,7 @@ TEST(UrArmControllerTest, DroppedConnectionFailsThenEnsureReadyReconnects) {
   Cell cell;
   ASSERT_TRUE(cell.ok());
   ASSERT_FALSE(cell.arm->EnsureReady(kReady));
-  const UrState before = cell.arm->State().value();
+  const UrState before = cell.arm->LatestUrState().value();
   std::atomic<bool> stop{false};
   std::thread drop([&] {
     std::this_thread::sleep_for(milliseconds(200));
@@ -156,7 +156,7 @@ TEST(UrArmControllerTest, DroppedConnectionFailsThenEnsureReadyReconnects) {
   MaybeError ready = cell.arm->EnsureReady(kReady);
   ASSERT_FALSE(ready) << ready->ToString();
   EXPECT_TRUE(cell.sim->program_running());
-  const UrState now = cell.arm->State().value();
+  const UrState now = cell.arm->LatestUrState().value();
   MaybeError again = cell.arm->Execute(MoveJoint0(now, 0.1, 0.2), stop);
   EXPECT_FALSE(again) << again->ToString();
 }
