@@ -11,19 +11,28 @@ graspd_library(graspd_client
   PUBLIC_DEPS graspd_proto)
 
 graspd_library(graspd_graspctl
-  SOURCES graspctl/args.cc graspctl/plan_request.cc graspctl/rgbd_files.cc graspctl/response_json.cc
-          graspctl/render_png.cc graspctl/top_view.cc graspctl/render_ply.cc graspctl/bench.cc
-          graspctl/bench_report.cc graspctl/load_mix.cc graspctl/load_stats.cc
-          graspctl/load_memory_sampler.cc
-          graspctl/progress_bar.cc graspctl/commands.cc graspctl/plan_command.cc
-          graspctl/robot_commands.cc graspctl/connection_args.cc
-          graspctl/demo_args.cc graspctl/demo_setup.cc graspctl/demo_inputs.cc
-          graspctl/demo_outputs.cc graspctl/demo_frames.cc graspctl/demo_command.cc
-          graspctl/eval_cornell_args.cc graspctl/eval_cornell_command.cc
-          graspctl/capture_args.cc graspctl/capture_inputs.cc graspctl/capture_output.cc
-          graspctl/capture_command.cc
-          graspctl/batch_args.cc graspctl/batch_manifest.cc graspctl/batch_shard.cc
-          graspctl/batch_results.cc graspctl/batch_command.cc
+  SOURCES
+    # The command line: one table of commands (command_table.cc), each in commands/.
+    graspctl/args.cc graspctl/commands.cc graspctl/command_table.cc
+    graspctl/commands/health_command.cc graspctl/commands/plan_command.cc
+    graspctl/commands/upload_command.cc graspctl/commands/make_scene_command.cc
+    graspctl/commands/bench_command.cc graspctl/commands/demo_command.cc
+    graspctl/commands/eval_cornell_command.cc graspctl/commands/capture_command.cc
+    graspctl/commands/batch_command.cc graspctl/commands/pick_command.cc
+    graspctl/commands/robots_command.cc graspctl/commands/estop_command.cc
+    # Shared by the commands.
+    graspctl/connection_args.cc graspctl/plan_options.cc graspctl/number_list.cc
+    graspctl/plan_request.cc graspctl/rgbd_files.cc graspctl/response_json.cc
+    graspctl/json_line.cc graspctl/progress_bar.cc
+    graspctl/render_png.cc graspctl/top_view.cc graspctl/render_ply.cc
+    # bench: load generation and its report.
+    graspctl/bench.cc graspctl/bench_report.cc graspctl/load_mix.cc graspctl/load_stats.cc
+    graspctl/load_memory_sampler.cc
+    # demo, capture and batch inputs and outputs.
+    graspctl/demo_setup.cc graspctl/demo_inputs.cc graspctl/demo_frames.cc
+    graspctl/demo_requests.cc graspctl/demo_outputs.cc
+    graspctl/capture_inputs.cc graspctl/capture_output.cc
+    graspctl/batch_manifest.cc graspctl/batch_shard.cc graspctl/batch_results.cc
   PUBLIC_DEPS graspd_client graspd_proto_convert graspd_core_io graspd_core_scene graspd_core_common
               graspd_core_mesh graspd_core_mocap graspd_core_markers graspd_core_generative opencv_core
               graspd_core_capture_files

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "client/graspctl/number_list.h"
 #include "core/io/cloud_file.h"
 
 namespace graspd::graspctl {

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "client/graspctl/args.h"
+#include "client/graspctl/plan_options.h"
 #include "core/common/result.h"
 
 namespace graspd::graspctl {

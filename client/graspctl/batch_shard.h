@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "client/graspctl/batch_args.h"
+#include "client/graspctl/commands/batch_command.h"
 #include "core/common/result.h"
 
 namespace graspd::graspctl {

@@ -9,11 +9,10 @@
 #include <CLI/CLI.hpp>
 
 #include "client/channel_credentials.h"
+#include "client/graspctl/command.h"
 
 namespace graspd::graspctl {
 namespace {
-
-std::string UsageError(const std::string& what) { return "error: INVALID_ARGUMENT: " + what; }
 
 std::string Trimmed(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\r\n");

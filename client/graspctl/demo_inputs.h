@@ -1,5 +1,5 @@
 #pragma once
-// The recorded inputs of `graspctl demo` (see demo_args.h for the formats):
+// The recorded inputs of `graspctl demo` (see commands/demo_command.h for the formats):
 // marker frames from a folder, glove samples from CSV or BVH, object pose
 // tracks from BVH. Errors: INVALID_ARGUMENT naming the file (and line).
 // Thread-safe (no shared state).

@@ -1,4 +1,4 @@
-// graspctl: the command-line client of graspd (see args.h for the commands).
+// graspctl: the command-line client of graspd (the commands: client/graspctl/commands/).
 #include <iostream>
 
 #include "client/graspctl/args.h"

@@ -39,7 +39,7 @@ void ApplyPlanOptions(const PlanArgs& args, v1::PlanGraspsRequest& request) {
     SetVector(request.mutable_workspace()->mutable_max_m(), r[3], r[4], r[5]);
   }
   v1::Gripper* g = request.mutable_gripper();
-  // Order documented in args.h; absent members stay 0 = the server's default.
+  // Order documented in plan_options.h; absent members stay 0 = the server's default.
   using Setter = void (v1::Gripper::*)(double);
   const Setter setters[] = {
       &v1::Gripper::set_max_opening_m,    &v1::Gripper::set_finger_depth_m,

@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "client/graspctl/args.h"
+#include "client/graspctl/plan_options.h"
 #include "core/cloud/point_cloud.h"
 #include "core/common/result.h"
 #include "core/io/packed_cloud.h"
