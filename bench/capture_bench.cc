@@ -21,7 +21,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/capture/capture_pipeline.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #include "core/capture/knn_outlier_filter.h"
 #include "core/capture/virtual_depth_camera.h"
 #include "core/capture/virtual_views.h"

@@ -16,7 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/demonstration/demonstration_analyzer.h"
+#include "core/pipelines/demonstration/demonstration_analyzer.h"
 #include "core/markers/aruco_marker_tracker.h"
 #include "core/mesh/surface_sampler.h"
 #include "core/mesh/triangle_mesh.h"

@@ -19,7 +19,7 @@
 #include <map>
 
 #include "core/io/cloud_file.h"
-#include "core/planning/tabletop_planner.h"
+#include "core/pipelines/tabletop/tabletop_pipeline.h"
 
 namespace graspd {
 namespace {

@@ -14,7 +14,7 @@
 #include "graspd/v1/capture_service.pb.h"
 #include "server/capture/capture_frame_decoding.h"
 #include "server/capture/capture_upload.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/common/check.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/common/check.h"
-#include "robot_bridge/ur/external_control_protocol.h"
+#include "robot_bridge/ur/external_control/external_control_protocol.h"
 
 namespace ur = graspd::ur;
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/common/check.h"
-#include "robot_bridge/ur/primary_protocol.h"
+#include "robot_bridge/ur/primary/primary_protocol.h"
 
 namespace ur = graspd::ur;
 

@@ -11,7 +11,7 @@
 
 #include "core/common/check.h"
 #include "robot_bridge/grippers/robotiq_2f_protocol.h"
-#include "robot_bridge/sim/robotiq_2f_sim.h"
+#include "robot_bridge/sim/grippers/robotiq_2f_sim.h"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/common/check.h"
-#include "robot_bridge/ur/rtde_data.h"
-#include "robot_bridge/ur/rtde_protocol.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_protocol.h"
 
 namespace rtde = graspd::ur::rtde;
 

@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "core/common/check.h"
-#include "server/config_loader.h"
-#include "server/server_config.h"
+#include "server/config/config_loader.h"
+#include "server/config/server_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

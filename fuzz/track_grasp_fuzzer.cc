@@ -4,7 +4,7 @@
 // fuzz/session_stream_fuzz.h has the loop and the invariant.
 #include "fuzz/session_stream_fuzz.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
-#include "server/track_grasp_session.h"
+#include "server/planning/track_grasp_session.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using graspd::server::TrackGraspSession;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/common/check.h"
-#include "robot_bridge/sim/primary_interface_server.h"
+#include "robot_bridge/sim/controller/primary_interface_server.h"
 
 namespace {
 

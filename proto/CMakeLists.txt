@@ -40,4 +40,4 @@ target_link_libraries(graspd_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 # API ↔ core conversions that both the server and the client need.
 graspd_library(graspd_proto_convert
   SOURCES convert/packed_cloud_conversion.cc convert/rgbd_conversion.cc convert/pose_conversion.cc
-  PUBLIC_DEPS graspd_proto graspd_core_io)
+  PUBLIC_DEPS graspd_core_common graspd_proto graspd_core_io)

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "server/config_loader.h"
+#include "server/config/config_loader.h"
 #include "server/graspd_server.h"
-#include "server/idle_memory_trimmer.h"
+#include "server/idle_trim/idle_memory_trimmer.h"
 
 int main(int argc, char** argv) {
   graspd::server::CommandLineOutcome cli = graspd::server::ParseServerCommandLine(argc, argv);

@@ -1,7 +1,7 @@
 #pragma once
 // Typed errors for bad input and a small Result<T> carrying either a value or
 // an Error. Core code never throws for bad input; the server maps ErrorCode to
-// a gRPC status one to one (server/status_mapping.h).
+// a gRPC status one to one (server/conversion/status_mapping.h).
 
 #include <optional>
 #include <string>

@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "proto/convert/rgbd_conversion.h"
-#include "server/plan_request_conversion.h"
+#include "server/conversion/plan_request_conversion.h"
 
 namespace graspd::server {
 namespace {

@@ -18,7 +18,7 @@
 #include "core/pipelines/capture/capture_pipeline.h"
 #include "core/common/result.h"
 #include "graspd/v1/capture_service.pb.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server {
 

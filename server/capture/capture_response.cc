@@ -3,7 +3,7 @@
 #include "core/io/packed_cloud.h"
 #include "proto/convert/packed_cloud_conversion.h"
 #include "proto/convert/pose_conversion.h"
-#include "server/plan_response_conversion.h"
+#include "server/conversion/plan_response_conversion.h"
 
 namespace graspd::server {
 

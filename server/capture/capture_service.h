@@ -7,7 +7,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include "graspd/v1/capture_service.grpc.pb.h"
-#include "server/service_context.h"
+#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

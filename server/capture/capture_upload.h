@@ -15,7 +15,7 @@
 #include "core/common/result.h"
 #include "graspd/v1/capture_service.pb.h"
 #include "server/capture/capture_request.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server {
 

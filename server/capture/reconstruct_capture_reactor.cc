@@ -6,8 +6,8 @@
 #include "core/io/cloud_file.h"
 #include "server/capture/capture_frame_decoding.h"
 #include "server/capture/capture_response.h"
-#include "server/request_id.h"
-#include "server/status_mapping.h"
+#include "server/calls/request_id.h"
+#include "server/conversion/status_mapping.h"
 
 namespace graspd::server {
 

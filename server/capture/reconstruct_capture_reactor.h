@@ -18,9 +18,9 @@
 #include <grpcpp/grpcpp.h>
 
 #include "graspd/v1/capture_service.pb.h"
-#include "server/call_log.h"
+#include "server/calls/call_log.h"
 #include "server/capture/capture_upload.h"
-#include "server/service_context.h"
+#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

@@ -1,6 +1,6 @@
 #pragma once
 // One AnalyzeDemonstration stream on the shared strand machinery
-// (server/strand_stream_reactor.h) around a DemonstrationStream (the protocol:
+// (server/calls/strand_stream_reactor.h) around a DemonstrationStream (the protocol:
 // demonstration_stream.h): the set-up first, then frames, glove samples and
 // object poses, each answered with progress; `finish` (or a half-close)
 // answers with the result and ends the stream OK.
@@ -8,7 +8,7 @@
 #include "graspd/v1/demonstration_service.pb.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
 #include "server/demonstration/demonstration_stream.h"
-#include "server/strand_stream_reactor.h"
+#include "server/calls/strand_stream_reactor.h"
 
 namespace graspd::server {
 

@@ -8,7 +8,7 @@
 
 #include "graspd/v1/demonstration_service.grpc.pb.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
-#include "server/service_context.h"
+#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

@@ -20,7 +20,7 @@
 #include <grpcpp/server_context.h>
 
 #include "core/common/result.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server {
 

@@ -1,7 +1,7 @@
 #include "server/robot/attach_reactor.h"
 
-#include "server/request_id.h"
-#include "server/status_mapping.h"
+#include "server/calls/request_id.h"
+#include "server/conversion/status_mapping.h"
 
 namespace graspd::server {
 

@@ -15,11 +15,11 @@
 #include <grpcpp/grpcpp.h>
 
 #include "graspd/v1/robot_service.pb.h"
-#include "server/call_log.h"
+#include "server/calls/call_log.h"
 #include "server/robot/queued_stream_writer.h"
-#include "server/robot/robot_config.h"
+#include "server/config/robot_config.h"
 #include "server/robot/robot_registry.h"
-#include "server/service_context.h"
+#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

@@ -16,7 +16,7 @@
 #include <grpcpp/security/server_credentials.h>
 
 #include "core/common/result.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server {
 

@@ -1,12 +1,12 @@
 #pragma once
-// The PEM files of tls.* (server/server_config.h), read and parsed at start-up
+// The PEM files of tls.* (server/config/server_config.h), read and parsed at start-up
 // so that a bad file fails Start() with the key that names it instead of
 // failing every handshake later. Plain value types; no thread-safety concerns.
 
 #include <string>
 
 #include "core/common/result.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server {
 

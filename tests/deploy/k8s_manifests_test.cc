@@ -15,8 +15,8 @@
 
 #include "client/graspctl/args.h"
 #include "client/graspctl/batch_shard.h"
-#include "server/config_loader.h"
-#include "server/server_config.h"
+#include "server/config/config_loader.h"
+#include "server/config/server_config.h"
 
 namespace graspd {
 namespace {

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "server/config_deprecated_keys.h"
-#include "server/config_fields.h"
-#include "server/config_loader.h"
-#include "server/config_sections.h"
+#include "server/config/config_deprecated_keys.h"
+#include "server/config/config_fields.h"
+#include "server/config/config_loader.h"
+#include "server/config/config_sections.h"
 
 namespace graspd::server {
 

@@ -1,7 +1,7 @@
 // IdleMemoryTrimmer against a scripted probe: it trims once after activity
 // has stopped, never while the pool is busy, and not again until new work
 // finished. Waits are generous; nothing asserts how fast it reacts.
-#include "server/idle_memory_trimmer.h"
+#include "server/idle_trim/idle_memory_trimmer.h"
 
 #include <atomic>
 #include <thread>

@@ -9,7 +9,7 @@
 #include "core/io/packed_cloud.h"
 #include "proto/convert/packed_cloud_conversion.h"
 #include "proto/convert/pose_conversion.h"
-#include "server/scene_decoding.h"
+#include "server/conversion/scene_decoding.h"
 #include "tests/server/rgbd_fixtures.h"
 #include "tests/server/test_server.h"
 #include "tests/support/test_data.h"

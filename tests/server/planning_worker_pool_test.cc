@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "server/planning_worker_pool.h"
+#include "server/pool/planning_worker_pool.h"
 
 namespace graspd::server {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "core/common/geometry.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
-#include "server/server_config.h"
+#include "server/config/server_config.h"
 
 namespace graspd::server::testing {
 

@@ -1,7 +1,7 @@
 // SceneStore: reservations, limits without eviction, visibility only on commit.
 #include <gtest/gtest.h>
 
-#include "server/scene_store.h"
+#include "server/scenes/scene_store.h"
 
 namespace graspd::server {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "server/config_fields.h"
-#include "server/config_loader.h"
+#include "server/config/config_fields.h"
+#include "server/config/config_loader.h"
 #include "tests/support/test_data.h"
 
 namespace graspd::server {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "server/structured_logger.h"
+#include "server/logging/structured_logger.h"
 
 namespace graspd::server {
 namespace {
