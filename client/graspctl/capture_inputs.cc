@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "core/capture/capture_files.h"
+#include "core/capture/files/capture_files.h"
 #include "core/io/cloud_file.h"
 
 namespace graspd::graspctl {

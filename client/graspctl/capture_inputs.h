@@ -25,7 +25,7 @@ struct CaptureUpload {
 
 // `path` as for CaptureArgs; `meters_per_unit` 0 = what the capture states
 // (else 1); `max_frames` 0 = all. NOT_FOUND for a missing
-// path or image, INVALID_ARGUMENT as the capture readers (core/capture/capture_files.h).
+// path or image, INVALID_ARGUMENT as the capture readers (core/capture/files/capture_files.h).
 Result<CaptureUpload> LoadCaptureUpload(const std::string& path, double meters_per_unit,
                                         std::uint32_t max_frames);
 
