@@ -33,7 +33,7 @@ graspd_library(graspd_graspctl
     graspctl/demo_requests.cc graspctl/demo_outputs.cc
     graspctl/capture_inputs.cc graspctl/capture_output.cc
     graspctl/batch_manifest.cc graspctl/batch_shard.cc graspctl/batch_results.cc
-  PUBLIC_DEPS graspd_client graspd_proto_convert graspd_core_io graspd_core_scene graspd_core_common
+  PUBLIC_DEPS graspd_client graspd_proto graspd_proto_convert graspd_core_cloud graspd_core_io graspd_core_scene graspd_core_common
               graspd_core_mesh graspd_core_mocap graspd_core_markers graspd_core_generative opencv_core
               graspd_core_capture_files
               Eigen3::Eigen

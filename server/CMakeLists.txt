@@ -25,11 +25,12 @@ add_subdirectory(capture)
 graspd_library(graspd_server_lib
   SOURCES graspd_server.cc
   PUBLIC_DEPS graspd_core_common graspd_server_calls graspd_server_config graspd_server_models
+              graspd_server_pool graspd_server_scene_store
               graspd_server_planning graspd_server_robot graspd_server_demonstration
               graspd_server_capture graspd_server_security graspd_server_limits
               graspd_server_logging gRPC::grpc++ gRPC::grpc++_reflection
   PRIVATE_DEPS graspd_server_metrics)
 
 add_executable(graspd main.cc)
-target_link_libraries(graspd PRIVATE graspd_server_lib graspd_server_idle_trim)
+target_link_libraries(graspd PRIVATE graspd_server_lib graspd_server_config graspd_server_idle_trim)
 graspd_target_warnings(graspd)

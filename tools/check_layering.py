@@ -9,7 +9,8 @@ the included file, and the edge from the including file's target to it must be
     docs/architecture.md ("Layering rules"), or in the same folder entry, or an
     "allow A -> B" line names the pair.
 The target graph of the repository's own libraries must be acyclic, and each
-library must own exactly one folder (no other library compiles sources there).
+library must own one folder: its sources lie in that folder (or folders below
+it), and no other library compiles sources in the same folder.
 
 Inputs (both written by the configure step when asked for):
   BUILD/.cmake/api/v1/reply  CMake file API codemodel (sources per target);
@@ -82,6 +83,7 @@ def write_graphviz_options(build):
 
 
 def read_codemodel(build):
+    build = os.path.abspath(build)
     reply = os.path.join(build, ".cmake", "api", "v1", "reply")
     index = json.load(open(sorted(glob.glob(os.path.join(reply, "index-*.json")))[-1]))
     codemodel = next(o for o in index["objects"] if o["kind"] == "codemodel")
@@ -92,7 +94,13 @@ def read_codemodel(build):
         sources = []
         for s in tj.get("sources", []):
             path = s["path"]
-            if os.path.isabs(path):
+            if not os.path.isabs(path):
+                path = os.path.join(ROOT, path)
+            # Generated sources (unity files, protobuf) live in the build tree, which may be
+            # inside the source tree: they are marked "../" like any path outside the repository.
+            if path.startswith(build + os.sep) or not path.startswith(ROOT + os.sep):
+                path = os.path.join("..", os.path.relpath(path, build))
+            else:
                 path = os.path.relpath(path, ROOT)
             sources.append(path)
         targets[tj["name"]] = {"type": tj["type"], "sources": sources}
@@ -193,7 +201,8 @@ def main():
             continue
         folders = {os.path.dirname(p) for p in info["sources"]
                    if not p.startswith("..") and not p.startswith(TOP_LEVEL)}
-        if len(folders) > 1:
+        root = min(folders, key=len) if folders else ""
+        if any(f != root and not f.startswith(root + "/") for f in folders):
             problems.append(f"{name}: sources in {len(folders)} folders ({', '.join(sorted(folders))})")
 
     def owner_of(path):
