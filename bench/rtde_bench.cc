@@ -14,8 +14,8 @@
 #include <cstring>
 #include <vector>
 
-#include "robot_bridge/sim/rtde_server.h"
-#include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/sim/rtde/rtde_server.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 #include "robot_bridge/bridge/bridge_arm.h"
 
 #include "robot_bridge/grippers/gripper_factory.h"
-#include "robot_bridge/ur/ur_arm_controller.h"
+#include "robot_bridge/ur/arm/ur_arm_controller.h"
 
 namespace graspd::bridge {
 

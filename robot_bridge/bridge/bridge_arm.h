@@ -9,7 +9,7 @@
 
 #include "core/arms/arm_selector.h"
 #include "core/arms/ur5_kinematics.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 #include "robot_bridge/grippers/gripper_driver.h"
 #include "robot_bridge/motion/arm_controller.h"
 #include "robot_bridge/motion/motion_limits.h"

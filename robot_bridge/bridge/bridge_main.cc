@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "robot_bridge/bridge/bridge_session.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 
 namespace {
 

@@ -23,7 +23,7 @@
 
 #include "graspd/v1/robot_service.grpc.pb.h"
 #include "robot_bridge/bridge/bridge_arm.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 #include "robot_bridge/bridge/graspd_link.h"
 
 namespace graspd::bridge {

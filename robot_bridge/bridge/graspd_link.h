@@ -11,7 +11,7 @@
 #include <grpcpp/support/channel_arguments.h>
 
 #include "core/common/result.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 
 namespace graspd::bridge {
 

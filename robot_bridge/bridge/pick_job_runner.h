@@ -15,7 +15,7 @@
 
 #include "graspd/v1/robot_service.pb.h"
 #include "robot_bridge/bridge/bridge_arm.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 
 namespace graspd::bridge {
 

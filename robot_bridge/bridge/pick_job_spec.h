@@ -8,7 +8,7 @@
 
 #include "core/common/result.h"
 #include "graspd/v1/robot_service.pb.h"
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 #include "robot_bridge/motion/pick_plan.h"
 
 namespace graspd::bridge {

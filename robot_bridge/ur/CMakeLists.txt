@@ -1,7 +1,12 @@
-# Universal Robots drivers. Fragments: rtde.cmake (RTDE and Dashboard clients),
-# external_control.cmake (primary interface, external control, the ArmController).
-graspd_library(graspd_bridge_ur_types
-  SOURCES ur_types.cc
-  PUBLIC_DEPS graspd_core_common)
-include(${CMAKE_CURRENT_SOURCE_DIR}/rtde.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/external_control.cmake OPTIONAL)
+# Universal Robots drivers, one library per folder:
+#   types/             robot and safety modes and one state sample (shared with the simulator)
+#   rtde/              RTDE client (state, port 30004)
+#   dashboard/         Dashboard client (power, brakes, modes, port 29999)
+#   primary/           primary/secondary interface client (script upload, robot state)
+#   external_control/  the external-control pattern (reverse, trajectory and script-command ports)
+#   arm/               the ArmController for UR arms over all of the above
+foreach(component types rtde dashboard primary external_control arm)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    add_subdirectory(${component})
+  endif()
+endforeach()

@@ -1,4 +1,4 @@
-#include "robot_bridge/bridge/cell_config.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
 
 #include <cmath>
 #include <fstream>

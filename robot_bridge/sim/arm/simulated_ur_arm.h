@@ -16,7 +16,7 @@
 
 #include "core/arms/ur5_kinematics.h"
 #include "robot_bridge/motion/joint_trajectory.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

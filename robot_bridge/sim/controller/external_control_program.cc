@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/external_control_program.h"
+#include "robot_bridge/sim/controller/external_control_program.h"
 
 #include <cstdio>
 #include <vector>

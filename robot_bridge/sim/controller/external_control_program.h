@@ -1,6 +1,6 @@
 #pragma once
 // The simulated controller "running" graspd's external-control program
-// (robot_bridge/ur/control_script.h), with the same protocol as the URScript:
+// (robot_bridge/ur/external_control/control_script.h), with the same protocol as the URScript:
 // it connects back to the reverse, trajectory and script-command host:ports
 // named in the program header; reads each reverse message with the read
 // timeout (first the header's GRASPD_READ_TIMEOUT_MS, then each message's
@@ -26,9 +26,9 @@
 #include <thread>
 
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/sim/simulated_ur_arm.h"
-#include "robot_bridge/ur/control_script.h"
-#include "robot_bridge/ur/external_control_protocol.h"
+#include "robot_bridge/sim/arm/simulated_ur_arm.h"
+#include "robot_bridge/ur/external_control/control_script.h"
+#include "robot_bridge/ur/external_control/external_control_protocol.h"
 
 namespace graspd::ur {
 

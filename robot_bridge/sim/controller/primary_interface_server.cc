@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/primary_interface_server.h"
+#include "robot_bridge/sim/controller/primary_interface_server.h"
 
 #include <cstdio>
 

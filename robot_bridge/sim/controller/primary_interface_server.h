@@ -22,8 +22,8 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/sim/simulated_ur_arm.h"
-#include "robot_bridge/ur/primary_protocol.h"
+#include "robot_bridge/sim/arm/simulated_ur_arm.h"
+#include "robot_bridge/ur/primary/primary_protocol.h"
 
 namespace graspd::ur {
 

@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
 
 #include <cstdio>
 

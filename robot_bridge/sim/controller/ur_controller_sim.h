@@ -17,11 +17,11 @@
 #include <string>
 
 #include "core/common/result.h"
-#include "robot_bridge/sim/dashboard_server.h"
-#include "robot_bridge/sim/external_control_program.h"
-#include "robot_bridge/sim/primary_interface_server.h"
-#include "robot_bridge/sim/rtde_server.h"
-#include "robot_bridge/sim/simulated_ur_arm.h"
+#include "robot_bridge/sim/arm/simulated_ur_arm.h"
+#include "robot_bridge/sim/controller/external_control_program.h"
+#include "robot_bridge/sim/controller/primary_interface_server.h"
+#include "robot_bridge/sim/dashboard/dashboard_server.h"
+#include "robot_bridge/sim/rtde/rtde_server.h"
 
 namespace graspd::ur {
 

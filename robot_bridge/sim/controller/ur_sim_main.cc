@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
-#include "robot_bridge/sim/dashboard_server.h"
+#include "robot_bridge/sim/dashboard/dashboard_server.h"
 
 #include <algorithm>
 #include <cctype>
 
-#include "robot_bridge/sim/rtde_server.h"
+#include "robot_bridge/sim/rtde/rtde_server.h"
 
 namespace graspd::ur {
 namespace {

@@ -28,7 +28,7 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/sim/simulated_ur_arm.h"
+#include "robot_bridge/sim/arm/simulated_ur_arm.h"
 
 namespace graspd::ur {
 

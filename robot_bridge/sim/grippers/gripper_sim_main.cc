@@ -15,8 +15,8 @@
 #include <optional>
 #include <string>
 
-#include "robot_bridge/sim/onrobot_rg_sim.h"
-#include "robot_bridge/sim/robotiq_2f_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
+#include "robot_bridge/sim/grippers/robotiq_2f_sim.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/onrobot_rg_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
 
 #include <arpa/inet.h>
 #include <modbus/modbus.h>

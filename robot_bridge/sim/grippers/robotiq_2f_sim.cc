@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/robotiq_2f_sim.h"
+#include "robot_bridge/sim/grippers/robotiq_2f_sim.h"
 
 #include <charconv>
 #include <cmath>

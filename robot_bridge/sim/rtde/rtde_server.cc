@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/rtde_server.h"
+#include "robot_bridge/sim/rtde/rtde_server.h"
 
 #include <array>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <map>
 #include <vector>
 
-#include "robot_bridge/ur/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
 
 namespace graspd::ur {
 namespace {

@@ -1,10 +1,10 @@
-#include "robot_bridge/ur/ur_arm_controller.h"
+#include "robot_bridge/ur/arm/ur_arm_controller.h"
 
 #include <algorithm>
 #include <functional>
 
-#include "robot_bridge/ur/primary_client.h"
-#include "robot_bridge/ur/ur_arm_state.h"
+#include "robot_bridge/ur/arm/ur_arm_state.h"
+#include "robot_bridge/ur/primary/primary_client.h"
 
 namespace graspd::ur {
 namespace {

@@ -33,10 +33,10 @@
 #include <thread>
 
 #include "robot_bridge/motion/arm_controller.h"
-#include "robot_bridge/ur/dashboard_client.h"
-#include "robot_bridge/ur/external_control.h"
-#include "robot_bridge/ur/rtde_client.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/dashboard/dashboard_client.h"
+#include "robot_bridge/ur/external_control/external_control.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

@@ -7,7 +7,7 @@
 // other mode (and any value the controller numbers beyond them) as kOther.
 
 #include "robot_bridge/motion/arm_state.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

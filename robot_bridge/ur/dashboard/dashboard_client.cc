@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/dashboard_client.h"
+#include "robot_bridge/ur/dashboard/dashboard_client.h"
 
 #include <optional>
 

@@ -16,7 +16,7 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

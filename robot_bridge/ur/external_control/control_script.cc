@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/control_script.h"
+#include "robot_bridge/ur/external_control/control_script.h"
 
 #include <cctype>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/external_control.h"
+#include "robot_bridge/ur/external_control/external_control.h"
 
 #include <poll.h>
 
@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "robot_bridge/ur/control_script.h"
+#include "robot_bridge/ur/external_control/control_script.h"
 
 namespace graspd::ur {
 namespace {

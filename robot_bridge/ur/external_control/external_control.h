@@ -35,7 +35,7 @@
 #include "core/common/result.h"
 #include "robot_bridge/motion/joint_trajectory.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/ur/external_control_protocol.h"
+#include "robot_bridge/ur/external_control/external_control_protocol.h"
 
 namespace graspd::ur {
 

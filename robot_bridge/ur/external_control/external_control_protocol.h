@@ -1,7 +1,7 @@
 #pragma once
 // Wire formats of the UR external-control pattern, shared by the bridge
 // (external_control.h) and the simulated robot program
-// (robot_bridge/sim/external_control_program.h). Every field is a big-endian
+// (robot_bridge/sim/controller/external_control_program.h). Every field is a big-endian
 // int32; floating-point values travel multiplied by kMultJointState (1e6).
 //   reverse socket, bridge → robot, 8 fields:
 //     [0] read timeout for the robot's next read, ms (> 0; 0 would block forever)

@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/primary_client.h"
+#include "robot_bridge/ur/primary/primary_client.h"
 
 namespace graspd::ur {
 

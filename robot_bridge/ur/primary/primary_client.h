@@ -14,7 +14,7 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/ur/primary_protocol.h"
+#include "robot_bridge/ur/primary/primary_protocol.h"
 
 namespace graspd::ur {
 

@@ -21,7 +21,7 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/motion/joint_trajectory.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

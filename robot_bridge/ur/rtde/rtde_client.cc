@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
 
 #include <array>
 

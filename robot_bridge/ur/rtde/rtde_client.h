@@ -21,9 +21,9 @@
 
 #include "core/common/result.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/ur/rtde_data.h"
-#include "robot_bridge/ur/rtde_protocol.h"
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_protocol.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

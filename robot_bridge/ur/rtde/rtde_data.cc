@@ -1,9 +1,9 @@
-#include "robot_bridge/ur/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
 
 #include <charconv>
 #include <type_traits>
 
-#include "robot_bridge/ur/rtde_protocol.h"
+#include "robot_bridge/ur/rtde/rtde_protocol.h"
 
 namespace graspd::ur::rtde {
 namespace {

@@ -1,7 +1,7 @@
 // The UrState side of rtde_data.h: which output variable carries which field.
 #include <cstdint>
 
-#include "robot_bridge/ur/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
 
 namespace graspd::ur::rtde {
 namespace {

@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/ur_types.h"
+#include "robot_bridge/ur/types/ur_types.h"
 
 namespace graspd::ur {
 

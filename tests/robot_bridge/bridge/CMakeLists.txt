@@ -1,5 +1,5 @@
-graspd_test(bridge_cell_config_test SOURCES cell_config_test.cc DEPS graspd_bridge_cell)
-target_compile_definitions(bridge_cell_config_test PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
+# The cell file.
+add_subdirectory(cell)
 
 # The whole cell over loopback: graspd, graspd-bridge and the simulators.
 add_library(graspd_bridge_cell_fixture STATIC cell_fixture.cc)

@@ -10,8 +10,8 @@
 #include "robot_bridge/bridge/bridge_arm.h"
 #include "robot_bridge/bridge/bridge_session.h"
 #include "robot_bridge/bridge/graspd_link.h"
-#include "robot_bridge/sim/onrobot_rg_sim.h"
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
 #include "tests/server/security/security_test_support.h"
 #include "tests/server/test_server.h"
 

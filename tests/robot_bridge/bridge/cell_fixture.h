@@ -14,9 +14,9 @@
 
 #include "graspd/v1/robot_service.grpc.pb.h"
 #include "robot_bridge/bridge/bridge_session.h"
-#include "robot_bridge/bridge/cell_config.h"
-#include "robot_bridge/sim/onrobot_rg_sim.h"
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/bridge/cell/cell_config.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
 #include "tests/server/test_server.h"
 
 namespace graspd::bridge::testing {

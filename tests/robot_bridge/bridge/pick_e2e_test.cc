@@ -10,7 +10,7 @@
 #include "proto/convert/pose_conversion.h"
 #include "robot_bridge/bridge/pick_job_runner.h"
 #include "robot_bridge/motion/motion_limits.h"
-#include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
 #include "tests/robot_bridge/bridge/cell_fixture.h"
 #include "tests/support/wait_for.h"
 

@@ -5,4 +5,4 @@ graspd_test(bridge_onrobot_rg_driver_test SOURCES onrobot_rg_driver_test.cc
 graspd_test(bridge_robotiq_2f_driver_test SOURCES robotiq_2f_driver_test.cc
   DEPS graspd_bridge_grippers graspd_sim_grippers Threads::Threads)
 graspd_test(bridge_robotiq_2f_protocol_test SOURCES robotiq_2f_protocol_test.cc
-  DEPS graspd_core_common)
+  DEPS graspd_bridge_grippers)

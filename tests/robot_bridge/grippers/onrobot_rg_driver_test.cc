@@ -9,7 +9,7 @@
 
 #include "robot_bridge/grippers/gripper_factory.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/sim/onrobot_rg_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
 
 namespace graspd {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "robot_bridge/grippers/gripper_factory.h"
 #include "robot_bridge/net/tcp_socket.h"
-#include "robot_bridge/sim/robotiq_2f_sim.h"
+#include "robot_bridge/sim/grippers/robotiq_2f_sim.h"
 
 namespace graspd {
 namespace {

@@ -1,4 +1,4 @@
-#include "robot_bridge/sim/simulated_ur_arm.h"
+#include "robot_bridge/sim/arm/simulated_ur_arm.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
 // ExternalControl (the bridge side) against ExternalControlProgram (the
 // simulated robot running our program) over real loopback sockets.
-#include "robot_bridge/sim/external_control_program.h"
+#include "robot_bridge/sim/controller/external_control_program.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <thread>
 
-#include "robot_bridge/ur/external_control.h"
+#include "robot_bridge/ur/external_control/external_control.h"
 
 namespace graspd::ur {
 namespace {

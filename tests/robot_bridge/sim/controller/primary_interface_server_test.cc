@@ -1,10 +1,10 @@
-#include "robot_bridge/sim/primary_interface_server.h"
+#include "robot_bridge/sim/controller/primary_interface_server.h"
 
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "robot_bridge/ur/primary_client.h"
+#include "robot_bridge/ur/primary/primary_client.h"
 
 namespace graspd::ur {
 namespace {

@@ -1,6 +1,6 @@
 // The whole simulated controller, driven the way the bridge drives a UR: the
 // control script over the secondary port, motion over external control.
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "robot_bridge/ur/external_control.h"
-#include "robot_bridge/ur/primary_client.h"
+#include "robot_bridge/ur/external_control/external_control.h"
+#include "robot_bridge/ur/primary/primary_client.h"
 
 namespace graspd::ur {
 namespace {

@@ -1,9 +1,9 @@
 // DashboardClient ↔ DashboardServer over loopback, driving SimulatedUrArm.
-#include "robot_bridge/sim/dashboard_server.h"
+#include "robot_bridge/sim/dashboard/dashboard_server.h"
 
 #include <gtest/gtest.h>
 
-#include "robot_bridge/ur/dashboard_client.h"
+#include "robot_bridge/ur/dashboard/dashboard_client.h"
 
 namespace graspd::ur {
 namespace {

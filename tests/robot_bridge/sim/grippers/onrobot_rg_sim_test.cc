@@ -1,5 +1,5 @@
 // The simulated Compute Box, spoken to in raw Modbus TCP frames.
-#include "robot_bridge/sim/onrobot_rg_sim.h"
+#include "robot_bridge/sim/grippers/onrobot_rg_sim.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The simulated Robotiq URCap socket, spoken to in raw request lines.
-#include "robot_bridge/sim/robotiq_2f_sim.h"
+#include "robot_bridge/sim/grippers/robotiq_2f_sim.h"
 
 #include <gtest/gtest.h>
 

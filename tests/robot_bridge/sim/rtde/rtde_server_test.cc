@@ -1,13 +1,13 @@
 // RtdeClient ↔ RtdeServer over loopback, plus raw-socket requests for the
 // replies the client never provokes (refused version, NOT_FOUND recipes,
 // input recipes, a corrupt header).
-#include "robot_bridge/sim/rtde_server.h"
+#include "robot_bridge/sim/rtde/rtde_server.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
 
 namespace graspd::ur {
 namespace {

@@ -1,14 +1,14 @@
 // UrArmController against the whole simulated controller (UrControllerSim:
 // RTDE, Dashboard, primary/secondary interface and the external-control
 // program) over loopback, every port ephemeral.
-#include "robot_bridge/ur/ur_arm_controller.h"
+#include "robot_bridge/ur/arm/ur_arm_controller.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <thread>
 
-#include "robot_bridge/sim/ur_controller_sim.h"
+#include "robot_bridge/sim/controller/ur_controller_sim.h"
 
 namespace graspd::ur {
 namespace {

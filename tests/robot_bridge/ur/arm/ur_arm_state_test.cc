@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/ur_arm_state.h"
+#include "robot_bridge/ur/arm/ur_arm_state.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // DashboardClient against a raw line peer: the greeting is checked, replies
 // are matched against the controller's words, and anything else is an error
 // quoting the reply.
-#include "robot_bridge/ur/dashboard_client.h"
+#include "robot_bridge/ur/dashboard/dashboard_client.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/external_control_protocol.h"
+#include "robot_bridge/ur/external_control/external_control_protocol.h"
 
 #include <gtest/gtest.h>
 

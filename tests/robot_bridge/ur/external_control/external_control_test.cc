@@ -1,8 +1,8 @@
-#include "robot_bridge/ur/external_control.h"
+#include "robot_bridge/ur/external_control/external_control.h"
 
 #include <gtest/gtest.h>
 
-#include "robot_bridge/ur/control_script.h"
+#include "robot_bridge/ur/external_control/control_script.h"
 
 namespace graspd::ur {
 namespace {

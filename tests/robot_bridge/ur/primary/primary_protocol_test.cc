@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/primary_protocol.h"
+#include "robot_bridge/ur/primary/primary_protocol.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // protocol byte for byte, so framing edge cases can be forced: replies and
 // data packages written one byte at a time, several packages in one write, a
 // peer that closes in the middle of a package.
-#include "robot_bridge/ur/rtde_client.h"
+#include "robot_bridge/ur/rtde/rtde_client.h"
 
 #include <gtest/gtest.h>
 

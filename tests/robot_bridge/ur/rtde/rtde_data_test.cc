@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/rtde_data.h"
+#include "robot_bridge/ur/rtde/rtde_data.h"
 
 #include <gtest/gtest.h>
 

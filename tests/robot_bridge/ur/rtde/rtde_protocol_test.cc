@@ -1,4 +1,4 @@
-#include "robot_bridge/ur/rtde_protocol.h"
+#include "robot_bridge/ur/rtde/rtde_protocol.h"
 
 #include <gtest/gtest.h>
 

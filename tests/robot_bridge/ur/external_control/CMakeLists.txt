@@ -1,5 +1,3 @@
-graspd_test(bridge_primary_protocol_test SOURCES primary_protocol_test.cc
-  DEPS graspd_bridge_primary)
 graspd_test(bridge_external_control_protocol_test
   SOURCES external_control_protocol_test.cc control_script_test.cc
   DEPS graspd_bridge_external_control)

@@ -7,4 +7,6 @@ graspd_library(graspd_sim_grippers
   PRIVATE_DEPS PkgConfig::MODBUS)
 add_executable(graspd-gripper-sim gripper_sim_main.cc)
 target_link_libraries(graspd-gripper-sim PRIVATE graspd_sim_grippers Threads::Threads)
+set_target_properties(graspd-gripper-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                    ${GRASPD_SIM_RUNTIME_DIR})
 graspd_target_warnings(graspd-gripper-sim)

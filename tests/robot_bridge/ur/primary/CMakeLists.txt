@@ -1,0 +1,2 @@
+graspd_test(bridge_primary_protocol_test SOURCES primary_protocol_test.cc
+  DEPS graspd_bridge_primary)
