@@ -21,11 +21,11 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/pipelines/capture/capture_pipeline.h"
 #include "core/capture/knn_outlier_filter.h"
 #include "core/capture/virtual_depth_camera.h"
 #include "core/capture/virtual_views.h"
 #include "core/io/cloud_file.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #ifdef GRASPD_CAPTURE_BENCH_FOX
 #include "tests/support/phone_capture.h"
 #endif

@@ -16,10 +16,10 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/pipelines/demonstration/demonstration_analyzer.h"
 #include "core/markers/aruco_marker_tracker.h"
 #include "core/mesh/surface_sampler.h"
 #include "core/mesh/triangle_mesh.h"
+#include "core/pipelines/demonstration/demonstration_analyzer.h"
 #include "tests/server/demonstration/marker_scene.h"
 
 namespace graspd {

@@ -8,10 +8,10 @@
 
 #include "core/common/check.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
+#include "server/config/server_config.h"
 #include "server/conversion/plan_request_conversion.h"
 #include "server/conversion/scene_decoding.h"
 #include "server/scenes/scene_store.h"
-#include "server/config/server_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   graspd::v1::PlanGraspsRequest request;

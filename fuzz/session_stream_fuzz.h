@@ -13,8 +13,8 @@
 
 #include "core/common/check.h"
 #include "fuzz/delimited_messages.h"
-#include "server/models/pipeline_models.h"
 #include "server/config/server_config.h"
+#include "server/models/pipeline_models.h"
 
 namespace graspd::fuzz {
 

@@ -8,8 +8,8 @@
 
 #include "server/capture/capture_service.h"
 #include "server/demonstration/demonstration_service.h"
-#include "server/planning/grasp_planning_service.h"
 #include "server/metrics/server_metrics.h"
+#include "server/planning/grasp_planning_service.h"
 #include "server/robot/robot_service.h"
 #include "server/security/server_credentials.h"
 

@@ -12,11 +12,11 @@
 #include <grpcpp/grpcpp.h>
 
 #include "core/common/result.h"
+#include "server/calls/service_context.h"
+#include "server/config/server_config.h"
+#include "server/logging/structured_logger.h"
 #include "server/pool/planning_worker_pool.h"
 #include "server/scenes/scene_store.h"
-#include "server/config/server_config.h"
-#include "server/calls/service_context.h"
-#include "server/logging/structured_logger.h"
 
 namespace graspd::server {
 

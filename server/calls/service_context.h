@@ -10,12 +10,12 @@
 #include <string>
 #include <utility>
 
+#include "server/config/server_config.h"
 #include "server/limits/call_admission.h"
+#include "server/logging/structured_logger.h"
 #include "server/models/pipeline_models.h"
 #include "server/pool/planning_worker_pool.h"
 #include "server/scenes/scene_store.h"
-#include "server/config/server_config.h"
-#include "server/logging/structured_logger.h"
 
 namespace graspd::server {
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "core/capture/files/capture_files.h"
-#include "core/pipelines/capture/capture_pipeline.h"
 #include "core/common/result.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #include "graspd/v1/capture_service.pb.h"
 #include "server/config/server_config.h"
 

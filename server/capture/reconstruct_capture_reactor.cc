@@ -4,9 +4,9 @@
 
 #include "core/common/stage_timing.h"
 #include "core/io/cloud_file.h"
+#include "server/calls/request_id.h"
 #include "server/capture/capture_frame_decoding.h"
 #include "server/capture/capture_response.h"
-#include "server/calls/request_id.h"
 #include "server/conversion/status_mapping.h"
 
 namespace graspd::server {

@@ -19,8 +19,8 @@
 
 #include "graspd/v1/capture_service.pb.h"
 #include "server/calls/call_log.h"
-#include "server/capture/capture_upload.h"
 #include "server/calls/service_context.h"
+#include "server/capture/capture_upload.h"
 
 namespace graspd::server {
 

@@ -5,10 +5,10 @@
 // object poses, each answered with progress; `finish` (or a half-close)
 // answers with the result and ends the stream OK.
 
-#include "graspd/v1/demonstration_service.pb.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
-#include "server/demonstration/demonstration_stream.h"
+#include "graspd/v1/demonstration_service.pb.h"
 #include "server/calls/strand_stream_reactor.h"
+#include "server/demonstration/demonstration_stream.h"
 
 namespace graspd::server {
 

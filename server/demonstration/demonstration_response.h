@@ -2,8 +2,8 @@
 // Session outcomes → graspd.v1 responses. Thread-safe (pure functions).
 
 #include "core/pipelines/demonstration/demonstration_analyzer.h"
-#include "graspd/v1/demonstration_service.pb.h"
 #include "core/pipelines/demonstration/demonstration_pipeline.h"
+#include "graspd/v1/demonstration_service.pb.h"
 
 namespace graspd::server {
 

@@ -6,8 +6,8 @@
 
 #include <grpcpp/grpcpp.h>
 
-#include "graspd/v1/demonstration_service.grpc.pb.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
+#include "graspd/v1/demonstration_service.grpc.pb.h"
 #include "server/calls/service_context.h"
 
 namespace graspd::server {

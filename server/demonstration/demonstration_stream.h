@@ -14,9 +14,9 @@
 #include <optional>
 
 #include "core/common/result.h"
-#include "graspd/v1/demonstration_service.pb.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
 #include "core/pipelines/demonstration/demonstration_pipeline.h"
+#include "graspd/v1/demonstration_service.pb.h"
 
 namespace graspd::server {
 

@@ -4,10 +4,10 @@
 
 #include "core/common/stage_timing.h"
 #include "proto/convert/pose_conversion.h"
-#include "server/planning/pipeline_configs.h"
 #include "server/conversion/plan_request_conversion.h"
 #include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/scene_decoding.h"
+#include "server/planning/pipeline_configs.h"
 
 namespace graspd::server {
 namespace {

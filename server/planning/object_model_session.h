@@ -12,8 +12,8 @@
 #include "core/object_segmentation/object_segmenter.h"
 #include "core/pipelines/detection/detection_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
-#include "server/config/server_config.h"
 #include "server/calls/service_context.h"
+#include "server/config/server_config.h"
 #include "server/planning/target_finder.h"
 
 namespace graspd::server {

@@ -1,10 +1,10 @@
 #include "server/planning/plan_grasps_reactor.h"
 
 #include "core/common/stage_timing.h"
-#include "server/planning/plan_pipelines.h"
-#include "server/conversion/plan_response_conversion.h"
 #include "server/calls/request_id.h"
+#include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/status_mapping.h"
+#include "server/planning/plan_pipelines.h"
 
 namespace graspd::server {
 namespace {

@@ -15,8 +15,8 @@
 
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/calls/call_log.h"
-#include "server/conversion/plan_request_conversion.h"
 #include "server/calls/service_context.h"
+#include "server/conversion/plan_request_conversion.h"
 
 namespace graspd::server {
 

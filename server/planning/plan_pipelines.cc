@@ -5,8 +5,8 @@
 #include "core/pipelines/detection/detection_pipeline.h"
 #include "core/pipelines/generative/generative_pipeline.h"
 #include "core/pipelines/tabletop/tabletop_pipeline.h"
-#include "server/planning/pipeline_configs.h"
 #include "server/conversion/scene_decoding.h"
+#include "server/planning/pipeline_configs.h"
 #include "server/planning/target_finder.h"
 
 namespace graspd::server {

@@ -11,8 +11,8 @@
 #include "core/detection/object_detector.h"
 #include "core/pipelines/tabletop/tabletop_pipeline.h"
 #include "graspd/v1/grasp_planning_service.pb.h"
-#include "server/conversion/plan_request_conversion.h"
 #include "server/calls/service_context.h"
+#include "server/conversion/plan_request_conversion.h"
 
 namespace graspd::server {
 

@@ -3,8 +3,8 @@
 // SessionStreamReactor traits.
 
 #include "graspd/v1/grasp_planning_service.pb.h"
-#include "server/planning/object_model_session.h"
 #include "server/calls/session_stream_reactor.h"
+#include "server/planning/object_model_session.h"
 #include "server/planning/track_grasp_session.h"
 
 namespace graspd::server {

@@ -16,8 +16,8 @@
 
 #include "graspd/v1/grasp_planning_service.pb.h"
 #include "server/calls/call_log.h"
-#include "server/scenes/scene_store.h"
 #include "server/calls/service_context.h"
+#include "server/scenes/scene_store.h"
 
 namespace graspd::server {
 

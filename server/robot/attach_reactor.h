@@ -16,10 +16,10 @@
 
 #include "graspd/v1/robot_service.pb.h"
 #include "server/calls/call_log.h"
-#include "server/robot/queued_stream_writer.h"
-#include "server/config/robot_config.h"
-#include "server/robot/robot_registry.h"
 #include "server/calls/service_context.h"
+#include "server/config/robot_config.h"
+#include "server/robot/queued_stream_writer.h"
+#include "server/robot/robot_registry.h"
 
 namespace graspd::server {
 

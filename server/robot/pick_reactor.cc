@@ -3,10 +3,10 @@
 #include <cmath>
 
 #include "proto/convert/pose_conversion.h"
-#include "server/planning/plan_pipelines.h"
-#include "server/conversion/plan_response_conversion.h"
 #include "server/calls/request_id.h"
+#include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/status_mapping.h"
+#include "server/planning/plan_pipelines.h"
 
 namespace graspd::server {
 PickReactor::PickReactor(ServiceContext& service, RobotRegistry& registry,

@@ -18,10 +18,10 @@
 #include "core/common/geometry.h"
 #include "graspd/v1/robot_service.pb.h"
 #include "server/calls/call_log.h"
+#include "server/calls/service_context.h"
 #include "server/conversion/plan_request_conversion.h"
 #include "server/robot/queued_stream_writer.h"
 #include "server/robot/robot_registry.h"
-#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

@@ -13,9 +13,9 @@
 #include <grpcpp/grpcpp.h>
 
 #include "graspd/v1/robot_service.grpc.pb.h"
+#include "server/calls/service_context.h"
 #include "server/config/robot_config.h"
 #include "server/robot/robot_registry.h"
-#include "server/calls/service_context.h"
 
 namespace graspd::server {
 

@@ -18,7 +18,6 @@
 namespace graspd {
 namespace {
 
-
 std::string FrameField(std::size_t i, const char* member) {
   return "frames[" + std::to_string(i) + "]." + member;
 }

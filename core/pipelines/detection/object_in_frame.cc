@@ -219,8 +219,7 @@ Result<ObjectInFrame> CutObjectInFrame(const DetectionScene& scene, const Detect
   Result<LabelledCloud> cut = CutLabelledCloud(scene.organized, detection, id, field);
   if (!cut.ok()) return cut.error();
   ObjectInFrame object{std::move(cut).value(), std::nullopt};
-  object.support =
-      LocalSupportPlane(scene.organized, detection.box, gravity_C, config);
+  object.support = LocalSupportPlane(scene.organized, detection.box, gravity_C, config);
   if (!object.support && scene.plane) object.support = scene.plane->plane;
   KeepForeground(object.labelled, object.support, config, scene.organized.width);
   return object;

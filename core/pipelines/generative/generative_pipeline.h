@@ -1,8 +1,8 @@
 #pragma once
 // Pipeline C (docs/architecture.md, Pipeline C): a depth image (and colour, for networks or
 // detector targets that need it) → grasp quality, angle and width maps from a
-// DepthGraspPlanner (GR-ConvNet through core/generative/generative_planner.h,
-// or the analytic maps of core/generative/analytic_depth_planner.h) → peaks
+// DepthGraspPlanner (GR-ConvNet through core/generative/generative_planner.cc,
+// or the analytic maps of core/generative/analytic_depth_planner.cc) → peaks
 // → grasps in the camera frame C. Single frame: PlanGenerative. Closed loop
 // over frames (the TrackGrasp call): GraspTrackingPipeline, each frame's best
 // grasp brought into the world frame W by the camera pose and averaged by a

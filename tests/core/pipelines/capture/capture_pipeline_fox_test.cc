@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/pipelines/capture/capture_pipeline.h"
 #include "core/capture/multi_view_planner.h"
+#include "core/pipelines/capture/capture_pipeline.h"
 #include "tests/support/phone_capture.h"
 #include "tests/support/test_data.h"
 

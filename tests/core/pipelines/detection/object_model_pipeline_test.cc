@@ -36,8 +36,8 @@ TEST_F(ObjectModelPipelineTest, AViewIsSegmentedAsTheSingleFrameSegmentsItsTarge
   // The wall and table points in the box change what the method keeps.
   Result<LabelledCloud> whole_box = CutLabelledCloud(BackProjectRgbd(images_), *bottle, 1, "view");
   ASSERT_TRUE(whole_box.ok());
-  Result<ObjectSegment> before = SegmentObject(whole_box->cloud, method, SegmentationContext{},
-                                               SegmentationConfig{}, "view");
+  Result<ObjectSegment> before =
+      SegmentObject(whole_box->cloud, method, SegmentationContext{}, SegmentationConfig{}, "view");
   ASSERT_TRUE(before.ok());
   EXPECT_NE(before->points.size(), expected.size());
 
