@@ -10,7 +10,7 @@ BUILD="${1:-$ROOT/build}"
 DURATION="${2:-10}"
 DATA="${GRASP_DATA_DIR:-$ROOT/../shared/data}"
 CLOUD="$DATA/clouds/pcl/table_scene_mug_stereo_textured.pcd"
-make -C "$BUILD" -j2 graspd graspctl >/dev/null
+cmake --build "$BUILD" -j2 --target graspd graspctl >/dev/null
 PORT="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 "$BUILD/server/graspd" --listen-address "127.0.0.1:$PORT" --log-level warn >/tmp/graspd_bench.log 2>&1 &
 PID=$!

@@ -4,7 +4,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${1:-$ROOT/build}"
-make -C "$BUILD" -j2 plan_bench >/dev/null
+cmake --build "$BUILD" -j2 --target plan_bench >/dev/null
 OUT="$(mktemp)"
 taskset -c 0 "$BUILD/bench/plan_bench" --benchmark_repetitions=20 \
   --benchmark_report_aggregates_only=true --benchmark_format=json >"$OUT"
