@@ -1,11 +1,7 @@
 // The graspd executable and its config: a bad value in any section stops it
 // before it listens (exit 2, the key on stderr); a deprecated key still works
 // and is logged once as a warning.
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -17,12 +13,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/server/graspd_process.h"
 #include "tests/support/test_data.h"
-
-extern char** environ;
 
 namespace graspd::server {
 namespace {
+
+using graspd::testing::GraspdProcess;
 
 std::string TempPath(const std::string& name) {
   return (std::filesystem::temp_directory_path() / name).string();
@@ -56,28 +53,11 @@ TEST(GraspdConfigBinaryTest, DeprecatedKeysStartWithOneWarningEach) {
   std::ofstream(config) << "listen_address: 127.0.0.1:0\nworker_threads: 1\n"
                            "log:\n  format: json\nlimits:\n  max_grasps: 8\n";
   const std::string log_path = TempPath("graspd_config_binary_deprecated.log");
-  int out_pipe[2];
-  ASSERT_EQ(pipe(out_pipe), 0);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addclose(&actions, out_pipe[0]);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log_path.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const char* argv[] = {GRASPD_BINARY, "--config",           config.c_str(), "--limits-max-objects",
-                        "9",           "--drain-timeout-ms", "100",          nullptr};
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, GRASPD_BINARY, &actions, nullptr, const_cast<char**>(argv), environ),
-            0);
-  posix_spawn_file_actions_destroy(&actions);
-  close(out_pipe[1]);
-  FILE* out = fdopen(out_pipe[0], "r");
-  char line[256] = {};
-  const bool started = fgets(line, sizeof line, out) != nullptr;
-  kill(pid, SIGTERM);
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  fclose(out);
+  GraspdProcess graspd(
+      GRASPD_BINARY, {"--config", config, "--limits-max-objects", "9", "--drain-timeout-ms", "100"},
+      log_path);
+  const bool started = graspd.ReadLine().has_value();
+  const int status = graspd.Terminate();
   ASSERT_TRUE(started) << graspd::testing::ReadFileBytes(log_path);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
 
