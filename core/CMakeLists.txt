@@ -18,6 +18,5 @@ add_subdirectory(registration)
 add_subdirectory(arms)
 add_subdirectory(tracking)
 add_subdirectory(generative)
-
 add_subdirectory(capture)
 add_subdirectory(pipelines)

@@ -35,12 +35,8 @@ graspd_library(graspd_core_object_segmentation
     sphere_segmenter.cc
     tabletop_segmenter.cc
     vertical_plane_handle_segmenter.cc
-  PUBLIC_DEPS graspd_core_cloud graspd_core_common
+  # parallel_segmentation.h segments core/detection's labelled clouds.
+  PUBLIC_DEPS graspd_core_cloud graspd_core_common graspd_core_detection
   PRIVATE_DEPS graspd_core_mesh graspd_core_segmentation ${PCL_LIBRARIES} yaml-cpp TBB::tbb)
 target_include_directories(graspd_core_object_segmentation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(graspd_core_object_segmentation PRIVATE ${PCL_DEFINITIONS})
-# parallel_segmentation.h includes core/detection/labelled_cloud.h (plain
-# structs); link the detection library once it exists.
-if(TARGET graspd_core_detection)
-  target_link_libraries(graspd_core_object_segmentation PUBLIC graspd_core_detection)
-endif()
