@@ -26,10 +26,7 @@ Result<CornellEvalReport> EvaluateOnCornell(const DepthGraspPlanner& planner,
   for (const std::string& id : *ids) {
     Result<CornellSample> sample = LoadCornellSample(dir, id);
     if (!sample.ok()) return sample.error();
-    DepthPlanRequest request;
-    request.depth = &sample->images.depth;
-    request.color = sample->images.color ? &*sample->images.color : nullptr;
-    request.intrinsics = sample->images.intrinsics;
+    DepthPlanRequest request = DepthPlanRequestFor(sample->images);
     request.max_grasps = 1;
     // Cornell has no gripper: do not drop grasps for their width.
     request.gripper.max_opening_m = 10.0;

@@ -43,6 +43,16 @@ struct DepthPlanRequest {
   Gripper gripper;              // grasps wider than max_opening_m are dropped
 };
 
+// A request on `images`, which must outlive it: their depth, colour (when
+// present) and intrinsics; every other member at its default.
+inline DepthPlanRequest DepthPlanRequestFor(const RgbdImages& images) {
+  DepthPlanRequest request;
+  request.depth = &images.depth;
+  request.color = images.color ? &*images.color : nullptr;
+  request.intrinsics = images.intrinsics;
+  return request;
+}
+
 struct DepthPlanResult {
   std::vector<Grasp> grasps_C;       // ranked, best first; image_grasp always set; frame C
   std::vector<StageTiming> timings;  // preprocess, forward (or maps), peaks (search + lift)

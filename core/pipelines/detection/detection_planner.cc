@@ -93,12 +93,13 @@ Result<DetectionPlanResult> DetectionPlanner::Plan(const RgbdImages& images,
   if (MaybeError e = stop.Check("labelled_clouds")) return *e;
   std::vector<LabelledCloud> labelled;
   std::vector<std::optional<Plane>> supports;  // what each object stands on
+  const auto scene_support = [&plan] { return plan.support_plane; };
   for (const Detection& d : out.detections) {
     if (!request.target_class.empty() && d.label != request.target_class) continue;
     if (labelled.size() >= (request.target_class.empty() ? request.max_objects : 1)) break;
-    Result<ObjectInFrame> object =
-        CutObjectInFrame(scene, d, static_cast<std::uint32_t>(labelled.size() + 1),
-                         request.gravity_C, config_, "detection");
+    Result<ObjectInFrame> object = CutObjectInFrame(scene.organized, scene_support, d,
+                                                    static_cast<std::uint32_t>(labelled.size() + 1),
+                                                    request.gravity_C, config_, "detection");
     if (!object.ok()) continue;
     labelled.push_back(std::move(object->labelled));
     supports.push_back(object->support);

@@ -22,6 +22,18 @@ SupportPlaneConfig PlaneSearch(const DetectionPlannerConfig& config,
   return search;
 }
 
+// The scene's finite points on the scene voxel grid: its obstacles, and what
+// its support plane is fitted to.
+SampledPoints SceneSample(const PointCloud& organized, const DetectionPlannerConfig& config) {
+  SampledPoints finite;
+  finite.reserve(organized.size() / 2);
+  for (std::size_t i = 0; i < organized.size(); ++i) {
+    if (IsFinite(organized.points[i]))
+      finite.push_back(organized.points[i], static_cast<std::uint32_t>(i));
+  }
+  return VoxelDownsample(finite, static_cast<float>(config.scene_voxel_m)).points;
+}
+
 // The surface the detected object stands on, seen just below it: the image
 // rows from three quarters down the box to three quarters of a box height
 // below it, half a box width to either side. There the table dominates the
@@ -91,18 +103,19 @@ DetectionScene PrepareScene(const RgbdImages& images, const DetectionPlannerConf
                             const std::optional<Eigen::Vector3d>& gravity_C) {
   DetectionScene scene;
   scene.organized = BackProjectRgbd(images);
-  SampledPoints finite;
-  finite.reserve(scene.organized.size() / 2);
-  for (std::size_t i = 0; i < scene.organized.size(); ++i) {
-    if (IsFinite(scene.organized.points[i])) {
-      finite.push_back(scene.organized.points[i], static_cast<std::uint32_t>(i));
-    }
-  }
-  SampledPoints sampled = VoxelDownsample(finite, static_cast<float>(config.scene_voxel_m)).points;
+  SampledPoints sampled = SceneSample(scene.organized, config);
   scene.plane =
       EstimateSupportPlane(sampled, PlaneSearch(config, gravity_C), Eigen::Vector3d::Zero());
   scene.obstacles = PointCloud::Unorganized(std::move(sampled.points), "");
   return scene;
+}
+
+std::optional<Plane> ScenePlane(const PointCloud& organized, const DetectionPlannerConfig& config,
+                                const std::optional<Eigen::Vector3d>& gravity_C) {
+  std::optional<SupportPlaneResult> plane = EstimateSupportPlane(
+      SceneSample(organized, config), PlaneSearch(config, gravity_C), Eigen::Vector3d::Zero());
+  if (!plane) return std::nullopt;
+  return plane->plane;
 }
 
 // A single view sees half of a round object, and the jaws' contacts at its
@@ -211,17 +224,18 @@ PointCloud ObstaclesAround(const PointCloud& scene, const PointCloud& object, fl
   return PointCloud::Unorganized(std::move(kept), scene.frame_id);
 }
 
-Result<ObjectInFrame> CutObjectInFrame(const DetectionScene& scene, const Detection& detection,
-                                       std::uint32_t id,
+Result<ObjectInFrame> CutObjectInFrame(const PointCloud& organized,
+                                       const std::function<std::optional<Plane>()>& scene_support,
+                                       const Detection& detection, std::uint32_t id,
                                        const std::optional<Eigen::Vector3d>& gravity_C,
                                        const DetectionPlannerConfig& config,
                                        const std::string& field) {
-  Result<LabelledCloud> cut = CutLabelledCloud(scene.organized, detection, id, field);
+  Result<LabelledCloud> cut = CutLabelledCloud(organized, detection, id, field);
   if (!cut.ok()) return cut.error();
   ObjectInFrame object{std::move(cut).value(), std::nullopt};
-  object.support = LocalSupportPlane(scene.organized, detection.box, gravity_C, config);
-  if (!object.support && scene.plane) object.support = scene.plane->plane;
-  KeepForeground(object.labelled, object.support, config, scene.organized.width);
+  object.support = LocalSupportPlane(organized, detection.box, gravity_C, config);
+  if (!object.support) object.support = scene_support();
+  KeepForeground(object.labelled, object.support, config, organized.width);
   return object;
 }
 

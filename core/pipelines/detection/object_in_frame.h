@@ -6,6 +6,7 @@
 // Frame: the camera frame C of the images. Pure functions; thread-safe.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -33,15 +34,23 @@ struct DetectionScene {
 DetectionScene PrepareScene(const RgbdImages& images, const DetectionPlannerConfig& config,
                             const std::optional<Eigen::Vector3d>& gravity_C);
 
+// PrepareScene's support plane alone, of a back-projected frame.
+std::optional<Plane> ScenePlane(const PointCloud& organized, const DetectionPlannerConfig& config,
+                                const std::optional<Eigen::Vector3d>& gravity_C);
+
 struct ObjectInFrame {
   LabelledCloud labelled;  // the detection's box cut from the depth, foreground only
   std::optional<Plane>
       support;  // what it stands on: the plane just below the box, else the scene's
 };
 
+// The detection's box cut from `organized` (the back-projected frame). Its
+// support is the plane just below the box, else `scene_support()`, called
+// only then (the scene's plane costs a RANSAC over the whole frame).
 // CutLabelledCloud's errors, naming `field`.
-Result<ObjectInFrame> CutObjectInFrame(const DetectionScene& scene, const Detection& detection,
-                                       std::uint32_t id,
+Result<ObjectInFrame> CutObjectInFrame(const PointCloud& organized,
+                                       const std::function<std::optional<Plane>()>& scene_support,
+                                       const Detection& detection, std::uint32_t id,
                                        const std::optional<Eigen::Vector3d>& gravity_C,
                                        const DetectionPlannerConfig& config,
                                        const std::string& field);

@@ -29,9 +29,12 @@ Result<ObjectSegment> ObjectModelPipeline::SegmentTarget(const RgbdImages& image
                                                          const Detection& target,
                                                          SegmentationMethod method,
                                                          const std::string& field) const {
-  const internal::DetectionScene scene = internal::PrepareScene(images, detection_, std::nullopt);
-  Result<internal::ObjectInFrame> object =
-      internal::CutObjectInFrame(scene, target, 1, std::nullopt, detection_, field);
+  const PointCloud organized = BackProjectRgbd(images);
+  const auto scene_support = [&] {
+    return internal::ScenePlane(organized, detection_, std::nullopt);
+  };
+  Result<internal::ObjectInFrame> object = internal::CutObjectInFrame(
+      organized, scene_support, target, 1, std::nullopt, detection_, field);
   if (!object.ok()) return object.error();
   return SegmentObject(object->labelled.cloud, method,
                        internal::ContextFor(object->support, std::nullopt), detection_.segmentation,

@@ -12,10 +12,7 @@ Result<GenerativePlanResult> PlanGenerative(const RgbdImages& images,
                                             const ObjectDetector* detector, const StopToken& stop) {
   GenerativePlanResult out;
   StageClock clock(out.plan.timings);
-  DepthPlanRequest depth_request;
-  depth_request.depth = &images.depth;
-  depth_request.color = images.color ? &*images.color : nullptr;
-  depth_request.intrinsics = images.intrinsics;
+  DepthPlanRequest depth_request = DepthPlanRequestFor(images);
   depth_request.gripper = request.gripper;
   depth_request.max_grasps = request.max_grasps;
   depth_request.target_box = request.target.image_box;

@@ -28,10 +28,7 @@ Result<TrackedFrameResult> GraspTrackingPipeline::AddFrame(const RgbdImages& ima
   out.camera_to_table_m = tracked.camera_to_table_m;
   if (found->detection) {
     out.target_box = found->detection->box;
-    DepthPlanRequest request;
-    request.depth = &images.depth;
-    request.color = images.color ? &*images.color : nullptr;
-    request.intrinsics = images.intrinsics;
+    DepthPlanRequest request = DepthPlanRequestFor(images);
     request.target_box = found->detection->box;
     request.gripper = setup_.gripper;
     request.max_grasps = 1;
