@@ -63,4 +63,4 @@ export GRASP_DATA_DIR="${GRASP_DATA_DIR:-$ROOT/../shared/data}"
 #   memory resident on purpose, so the figure means nothing here (the native suite runs it).
 exclude='^(clang_format_check|memory_after_load_test)$'
 echo "[sanitize] ctest -j$JOBS (excluding: $exclude)"
-ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" -E "$exclude" "$@"
+"$ROOT/scripts/run_ctest.sh" "$BUILD" -j"$JOBS" -E "$exclude" "$@"

@@ -50,7 +50,7 @@ if has_stage native; then
   echo "[test] buf lint proto/"
   "$ROOT/.tools/node_modules/.bin/buf" lint "$ROOT/proto"
   echo "[test] ctest"
-  ctest --test-dir "$BUILD" --output-on-failure -j"$JOBS" "$@"
+  "$ROOT/scripts/run_ctest.sh" "$BUILD" -j"$JOBS" "$@"
   stage_done native
 fi
 SANITIZE_BUILD="${GRASPD_SANITIZE_BUILD_DIR:-$ROOT/build-sanitize}"
