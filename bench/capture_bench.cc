@@ -11,14 +11,18 @@
 // Stages on the fox capture (every other frame, as the fox test): structure
 // from motion once (untimed setup) then, per virtual view, render, inpaint and
 // plan (the analytic depth planner), and ReconstructCapture end to end from
-// the frames and from the reconstructed cloud.
+// the frames and from the reconstructed cloud. ReconstructSparse alone on all
+// 50 fox frames (BM_SparseReconstructionFox), the frames decoded once.
 #include <benchmark/benchmark.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "core/capture/knn_outlier_filter.h"
@@ -27,6 +31,10 @@
 #include "core/io/cloud_file.h"
 #include "core/pipelines/capture/capture_pipeline.h"
 #ifdef GRASPD_CAPTURE_BENCH_FOX
+#include <sys/resource.h>
+
+#include "core/capture/sfm/sfm_frame_pairs.h"
+#include "core/capture/sfm/sparse_reconstruction.h"
 #include "tests/support/phone_capture.h"
 #endif
 
@@ -257,6 +265,88 @@ void BM_FoxEndToEnd(benchmark::State& state) {
   state.counters["frames"] = static_cast<double>(fox.input.frames.size());
 }
 BENCHMARK(BM_FoxEndToEnd)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+double ProcessCpuMs() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1e3 * static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-3 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// All 50 fox frames, decoded once per process (LoadFoxCapture); the load's wall and process CPU.
+struct FoxFrames {
+  testing::PhoneCapture capture;
+  double load_wall_ms = 0;
+  double load_cpu_ms = 0;
+};
+
+const FoxFrames& FoxAllFrames() {
+  static const FoxFrames* fox = [] {
+    auto* f = new FoxFrames;
+    const double cpu = ProcessCpuMs();
+    const auto start = std::chrono::steady_clock::now();
+    Result<testing::PhoneCapture> capture = testing::LoadFoxCapture();
+    if (!capture.ok()) throw std::runtime_error(capture.error().ToString());
+    f->load_wall_ms = MillisecondsSince(start);
+    f->load_cpu_ms = ProcessCpuMs() - cpu;
+    f->capture = std::move(capture).value();
+    return f;
+  }();
+  return *fox;
+}
+
+// ReconstructSparse (default options) on all 50 fox frames, one call per iteration (run with
+// --benchmark_repetitions for medians). Counters: the last call's stage timings (wall), its
+// process CPU (every thread, getrusage), the result (points, frames used, mean reprojection
+// error, points seen in 3+ frames, the fraction within the cameras' median distance of the
+// point their optical axes converge on) and the one load (not timed per call).
+void BM_SparseReconstructionFox(benchmark::State& state) {
+  const FoxFrames& fox = FoxAllFrames();
+  const std::vector<CaptureFrame>& frames = fox.capture.frames;
+  SparseReconstruction last;
+  double cpu_ms = 0;
+  for (auto _ : state) {
+    const double cpu = ProcessCpuMs();
+    Result<SparseReconstruction> r = ReconstructSparse(frames, fox.capture.camera);
+    cpu_ms = ProcessCpuMs() - cpu;
+    if (!r.ok()) {
+      state.SkipWithError(r.error().ToString().c_str());
+      return;
+    }
+    last = std::move(r).value();
+  }
+  for (const StageTiming& t : last.timings) state.counters[t.stage + "_ms"] = t.ms;
+  state.counters["process_cpu_ms"] = cpu_ms;
+  const std::size_t n = last.points_W.size();
+  double reprojection = 0;
+  std::size_t long_tracks = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    reprojection += last.reprojection_error_px[i];
+    if (last.track_length[i] >= 3) ++long_tracks;
+  }
+  std::vector<Pose> X_WC;
+  for (const CaptureFrame& frame : frames) X_WC.push_back(frame.X_WC);
+  const std::optional<Eigen::Vector3d> focus = ConvergencePoint(X_WC);
+  if (focus && n > 0) {
+    std::vector<double> camera_distances;
+    for (const Pose& X : X_WC) camera_distances.push_back((X.translation() - *focus).norm());
+    std::sort(camera_distances.begin(), camera_distances.end());
+    const double median_distance = camera_distances[camera_distances.size() / 2];
+    std::size_t near = 0;
+    for (const Eigen::Vector3f& p : last.points_W.points) {
+      near += (p.cast<double>() - *focus).norm() < median_distance;
+    }
+    state.counters["near_fraction"] = static_cast<double>(near) / static_cast<double>(n);
+  }
+  state.counters["frames"] = static_cast<double>(frames.size());
+  state.counters["frames_used"] = static_cast<double>(last.frames_used);
+  state.counters["points"] = static_cast<double>(n);
+  state.counters["tracks_3plus"] = static_cast<double>(long_tracks);
+  state.counters["mean_reprojection_px"] = n > 0 ? reprojection / static_cast<double>(n) : 0.0;
+  state.counters["load_wall_ms"] = fox.load_wall_ms;
+  state.counters["load_cpu_ms"] = fox.load_cpu_ms;
+}
+BENCHMARK(BM_SparseReconstructionFox)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 #endif
 
 }  // namespace
