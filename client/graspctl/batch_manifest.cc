@@ -21,13 +21,22 @@ const std::set<std::string> kOptionKeys = {"planner", "target", "gripper", "max_
                                            "depth_scale"};
 const std::set<std::string> kSourceKeys = {"id", "cloud", "depth", "color", "intrinsics"};
 
-std::string ResolvePath(const std::string& text, const std::string& manifest_dir,
-                        const std::string& data_dir) {
+// `field` names the key in the error when `text` needs a data folder and none was given.
+Result<std::string> ResolvePath(const std::string& text, const std::string& manifest_dir,
+                                const std::optional<std::string>& data_dir,
+                                const std::string& field) {
   for (std::string_view prefix : kDataPrefixes) {
     if (text.starts_with(prefix)) {
+      if (!data_dir) {
+        std::string why(prefix);
+        why.append(
+            " needs the data folder: pass --data-dir DIR or set GRASPD_DATA_DIR (there is no "
+            "default)");
+        return InvalidArgument(field, why);
+      }
       std::string rest = text.substr(prefix.size());
       while (rest.starts_with('/')) rest.erase(0, 1);
-      return (fs::path(data_dir) / rest).string();
+      return (fs::path(*data_dir) / rest).string();
     }
   }
   const fs::path path(text);
@@ -138,7 +147,7 @@ MaybeError CheckSource(const PlanArgs& plan, const std::string& where) {
 
 Result<BatchScene> ReadScene(const YAML::Node& node, const std::string& where,
                              const PlanArgs& defaults, const std::string& manifest_dir,
-                             const std::string& data_dir) {
+                             const std::optional<std::string>& data_dir) {
   if (!node.IsMap()) return InvalidArgument(where, "must be a mapping with id and cloud or depth");
   if (MaybeError e = CheckKeys(node, where, true)) return *e;
   BatchScene scene;
@@ -156,8 +165,12 @@ Result<BatchScene> ReadScene(const YAML::Node& node, const std::string& where,
                                                         {"color", &s.color_path},
                                                         {"intrinsics", &s.intrinsics_path}};
   for (const auto& [key, out] : paths) {
-    if (MaybeError e = ReadScalar(node, key, where + "." + key, out)) return *e;
-    if (!out->empty()) *out = ResolvePath(*out, manifest_dir, data_dir);
+    const std::string field = where + "." + key;
+    if (MaybeError e = ReadScalar(node, key, field, out)) return *e;
+    if (out->empty()) continue;
+    Result<std::string> resolved = ResolvePath(*out, manifest_dir, data_dir, field);
+    if (!resolved.ok()) return resolved.error();
+    *out = std::move(resolved).value();
   }
   if (MaybeError e = ReadOptions(node, where, scene.plan)) return *e;
   if (MaybeError e = CheckSource(scene.plan, where)) return *e;
@@ -166,16 +179,18 @@ Result<BatchScene> ReadScene(const YAML::Node& node, const std::string& where,
 
 }  // namespace
 
-std::string BatchDataDir() {
+std::optional<std::string> BatchDataDir() {
   for (const char* name : {"GRASPD_DATA_DIR", "GRASP_DATA_DIR"}) {
-    if (const char* env = std::getenv(name); env != nullptr && env[0] != '\0') return env;
+    if (const char* env = std::getenv(name); env != nullptr && env[0] != '\0') {
+      return std::string(env);
+    }
   }
-  return "../shared/data";
+  return std::nullopt;
 }
 
 Result<std::vector<BatchScene>> ParseBatchManifest(std::string_view yaml_text,
                                                    const std::string& manifest_dir,
-                                                   const std::string& data_dir) {
+                                                   const std::optional<std::string>& data_dir) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml_text));
@@ -211,12 +226,13 @@ Result<std::vector<BatchScene>> ParseBatchManifest(std::string_view yaml_text,
   return scenes;
 }
 
-Result<std::vector<BatchScene>> LoadBatchManifest(const std::string& path) {
+Result<std::vector<BatchScene>> LoadBatchManifest(const std::string& path,
+                                                  const std::optional<std::string>& data_dir) {
   Result<std::string> text = ReadFileToString(path);
   if (!text.ok()) return text.error();
   std::string dir = fs::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
-  Result<std::vector<BatchScene>> scenes = ParseBatchManifest(*text, dir, BatchDataDir());
+  Result<std::vector<BatchScene>> scenes = ParseBatchManifest(*text, dir, data_dir);
   if (!scenes.ok()) {
     Error e = scenes.error();
     e.field = path + ": " + e.field;

@@ -4,10 +4,12 @@
 // or `depth:` + `intrinsics:` [+ `color:`, `depth_scale:`], and optional
 // `planner`, `target`, `gripper`, `max_grasps`) and optional `defaults:` (those
 // options for every scene that does not set its own). Paths: a leading
-// `${GRASPD_DATA_DIR}` (or `${GRASP_DATA_DIR}`) is replaced by the data folder,
-// other relative paths resolve against the manifest's folder. Files are not
-// opened here. Thread-safe (no shared state).
+// `${GRASPD_DATA_DIR}` (or `${GRASP_DATA_DIR}`) is replaced by the data folder
+// the caller gave (--data-dir or the environment; there is no built-in
+// default), other relative paths resolve against the manifest's folder, and
+// absolute paths are kept. Files are not opened here. Thread-safe (no shared state).
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,20 +24,24 @@ struct BatchScene {
   PlanArgs plan;   // scene source and planner options as for `graspctl plan`
 };
 
-// $GRASPD_DATA_DIR, else $GRASP_DATA_DIR, else "../shared/data" (relative to
-// the working directory, as from the repository root).
-std::string BatchDataDir();
+// $GRASPD_DATA_DIR, else $GRASP_DATA_DIR, else none (empty values count as
+// unset). No development-layout fallback: a client installed elsewhere must
+// not quietly read some ../shared/data of its working directory.
+std::optional<std::string> BatchDataDir();
 
 // INVALID_ARGUMENT whose field is the key path ("scenes[2].cloud") for an
 // unknown key, a wrong type, a duplicate or malformed id, a scene with no or
-// two sources, or options that do not go together (as `graspctl plan` checks);
-// field "manifest" for text that is not YAML or has no scenes.
+// two sources, options that do not go together (as `graspctl plan` checks), or
+// a `${GRASPD_DATA_DIR}` path when `data_dir` is none; field "manifest" for
+// text that is not YAML or has no scenes.
 Result<std::vector<BatchScene>> ParseBatchManifest(std::string_view yaml_text,
                                                    const std::string& manifest_dir,
-                                                   const std::string& data_dir);
+                                                   const std::optional<std::string>& data_dir);
 
-// Reads `path` and parses it with its folder and BatchDataDir(); errors name
-// the file in the field ("FILE: scenes[2].cloud").
-Result<std::vector<BatchScene>> LoadBatchManifest(const std::string& path);
+// Reads `path` and parses it with its folder and `data_dir` (graspctl batch:
+// --data-dir, else BatchDataDir()); errors name the file in the field
+// ("FILE: scenes[2].cloud").
+Result<std::vector<BatchScene>> LoadBatchManifest(const std::string& path,
+                                                  const std::optional<std::string>& data_dir);
 
 }  // namespace graspd::graspctl

@@ -1,7 +1,8 @@
 # graspctl batch manifest over the real clouds of the shared data folder
 # (../shared/data, README there), plus one RGB-D frame. Format: docs/batch.md.
-#   graspctl --server localhost:50051 batch --manifest deploy/batch/real_clouds.yaml --out out/batch
-# ${GRASPD_DATA_DIR} is $GRASPD_DATA_DIR, else $GRASP_DATA_DIR, else ../shared/data.
+#   graspctl --server localhost:50051 batch --manifest deploy/batch/real_clouds.yaml \
+#       --data-dir ../shared/data --out out/batch
+# ${GRASPD_DATA_DIR} is --data-dir, else $GRASPD_DATA_DIR, else $GRASP_DATA_DIR (no default).
 defaults:
   planner: box
   max_grasps: 8

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -80,7 +81,7 @@ const std::string kCommittedManifest =
 
 TEST_F(BatchCommandTest, RealCloudsEveryResultThenRerunsSkipAndRedo) {
   GRASPD_REQUIRE_DATA(graspd::testing::DataPath("clouds/gpd/table_mug.pcd"));
-  Result<std::vector<BatchScene>> scenes = LoadBatchManifest(kCommittedManifest);
+  Result<std::vector<BatchScene>> scenes = LoadBatchManifest(kCommittedManifest, BatchDataDir());
   ASSERT_TRUE(scenes.ok()) << scenes.error().ToString();
   const std::string out = (dir_ / "results").string();
   const int n = static_cast<int>(scenes->size());
@@ -192,6 +193,45 @@ TEST_F(BatchCommandTest, MissingFileFailsOnlyItsScene) {
   std::ofstream(dir_ / "bad.yaml") << "scenes: [{id: x, clouds: a.pcd}]\n";
   EXPECT_EQ(Batch((dir_ / "bad.yaml").string(), out, {}, &o, &e), 2);
   EXPECT_NE(e.find("scenes[0].clouds"), std::string::npos) << e;
+}
+
+// No data folder in the environment: a manifest that uses ${GRASPD_DATA_DIR}
+// stops before any call (exit 2, naming the key and --data-dir) instead of
+// reading some ../shared/data of the working directory; --data-dir runs it.
+TEST_F(BatchCommandTest, DataDirComesFromTheFlagOrTheEnvironmentOnly) {
+  GRASPD_REQUIRE_DATA(graspd::testing::DataPath("clouds/gpd/krylon.pcd"));
+  const std::string data = graspd::testing::DataDir().string();
+  const char* grasp_env = std::getenv("GRASP_DATA_DIR");
+  const std::optional<std::string> saved_grasp =
+      grasp_env ? std::optional<std::string>(grasp_env) : std::nullopt;
+  ::unsetenv("GRASPD_DATA_DIR");
+  ::unsetenv("GRASP_DATA_DIR");
+  const fs::path manifest = dir_ / "data_dir.yaml";
+  std::ofstream(manifest) << "scenes:\n"
+                          << Scene("krylon", "${GRASPD_DATA_DIR}/clouds/gpd/krylon.pcd");
+  const std::string out = (dir_ / "results").string();
+  std::string o, e;
+  const int no_folder = Batch(manifest.string(), out, {}, &o, &e);
+  const std::string no_folder_err = e;
+  const int with_flag = Batch(manifest.string(), out, {"--data-dir", data}, &o, &e);
+  const std::string with_flag_out = o;
+  const std::string with_flag_err = e;
+  if (saved_grasp) ::setenv("GRASP_DATA_DIR", saved_grasp->c_str(), 1);
+
+  EXPECT_EQ(no_folder, 2) << no_folder_err;
+  EXPECT_NE(no_folder_err.find("scenes[0].cloud"), std::string::npos) << no_folder_err;
+  EXPECT_NE(no_folder_err.find("--data-dir"), std::string::npos) << no_folder_err;
+  EXPECT_EQ(no_folder_err.find("shared/data"), std::string::npos) << no_folder_err;
+  EXPECT_FALSE(fs::exists(BatchErrorPath(out, "krylon")));  // nothing was sent
+  EXPECT_EQ(with_flag, 0) << with_flag_err;
+  EXPECT_EQ(IdsWith(with_flag_out, "done"), (std::set<std::string>{"krylon"})) << with_flag_out;
+  EXPECT_TRUE(BatchResultDone(BatchResultPath(out, "krylon")));
+
+  // The flag wins over the environment.
+  ::setenv("GRASPD_DATA_DIR", (dir_ / "elsewhere").c_str(), 1);
+  fs::remove_all(out);
+  EXPECT_EQ(Batch(manifest.string(), out, {"--data-dir", data}, &o, &e), 0) << e;
+  EXPECT_TRUE(BatchResultDone(BatchResultPath(out, "krylon")));
 }
 
 }  // namespace

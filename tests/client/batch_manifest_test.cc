@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -97,13 +99,14 @@ TEST(BatchManifestTest, LoadNamesTheFileAndResolvesAgainstItsFolder) {
     std::ofstream(dir / "m.yaml") << "scenes: [{id: a, cloud: clouds/a.pcd}]\n";
     std::ofstream(dir / "bad.yaml") << "scenes: [{id: a, cloud: a.pcd, color: c.png}]\n";
   }
-  Result<std::vector<BatchScene>> ok = LoadBatchManifest((dir / "m.yaml").string());
+  Result<std::vector<BatchScene>> ok = LoadBatchManifest((dir / "m.yaml").string(), std::nullopt);
   ASSERT_TRUE(ok.ok()) << ok.error().ToString();
   EXPECT_EQ((*ok)[0].plan.scene.cloud_path, (dir / "clouds/a.pcd").string());
-  Result<std::vector<BatchScene>> bad = LoadBatchManifest((dir / "bad.yaml").string());
+  Result<std::vector<BatchScene>> bad =
+      LoadBatchManifest((dir / "bad.yaml").string(), std::nullopt);
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error().field, (dir / "bad.yaml").string() + ": scenes[0]");
-  EXPECT_FALSE(LoadBatchManifest((dir / "missing.yaml").string()).ok());
+  EXPECT_FALSE(LoadBatchManifest((dir / "missing.yaml").string(), std::nullopt).ok());
   fs::remove_all(dir);
 }
 
@@ -127,17 +130,106 @@ TEST(BatchManifestTest, CommittedExampleNamesRealFiles) {
   }
 }
 
-TEST(BatchManifestTest, DataDirFromEnvironment) {
-  const char* saved = std::getenv("GRASP_DATA_DIR");
-  const std::string saved_value = saved ? saved : "";
-  ::setenv("GRASPD_DATA_DIR", "/x", 1);
-  ::setenv("GRASP_DATA_DIR", "/y", 1);
-  EXPECT_EQ(BatchDataDir(), "/x");
+// Sets (or, for nullptr, unsets) an environment variable for one scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) {
+    if (const char* old = std::getenv(name)) saved_ = old;
+    if (value != nullptr) {
+      ::setenv(name, value, 1);
+    } else {
+      ::unsetenv(name);
+    }
+  }
+  ~ScopedEnv() {
+    if (saved_) {
+      ::setenv(name_, saved_->c_str(), 1);
+    } else {
+      ::unsetenv(name_);
+    }
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::optional<std::string> saved_;
+};
+
+// The data folder comes from the environment or nowhere: no development-layout
+// fallback such as ../shared/data.
+TEST(BatchManifestTest, DataDirFromEnvironmentOnly) {
+  ScopedEnv graspd_dir("GRASPD_DATA_DIR", "/x");
+  ScopedEnv grasp_dir("GRASP_DATA_DIR", "/y");
+  EXPECT_EQ(BatchDataDir(), std::optional<std::string>("/x"));
   ::unsetenv("GRASPD_DATA_DIR");
-  EXPECT_EQ(BatchDataDir(), "/y");
+  EXPECT_EQ(BatchDataDir(), std::optional<std::string>("/y"));
+  ::setenv("GRASP_DATA_DIR", "", 1);
+  EXPECT_EQ(BatchDataDir(), std::nullopt);
   ::unsetenv("GRASP_DATA_DIR");
-  EXPECT_EQ(BatchDataDir(), "../shared/data");
-  if (saved != nullptr) ::setenv("GRASP_DATA_DIR", saved_value.c_str(), 1);
+  EXPECT_EQ(BatchDataDir(), std::nullopt);
+}
+
+// Without a data folder a ${GRASPD_DATA_DIR} path is an error naming its key
+// (not a guess relative to the working directory); the manifest's own relative
+// and absolute paths need no data folder.
+TEST(BatchManifestTest, DataDirPathWithoutADataFolderNamesTheKey) {
+  const std::string manifest = R"(
+scenes:
+  - id: rel
+    cloud: clouds/a.pcd
+  - id: abs
+    cloud: /abs/b.ply
+  - id: data
+    depth: d.png
+    intrinsics: ${GRASPD_DATA_DIR}/cam.json
+)";
+  Result<std::vector<BatchScene>> none = ParseBatchManifest(manifest, "/m", std::nullopt);
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().field, "scenes[2].intrinsics");
+  EXPECT_EQ(none.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(none.error().message.find("--data-dir"), std::string::npos) << none.error().message;
+  EXPECT_NE(none.error().message.find("GRASPD_DATA_DIR"), std::string::npos);
+  Result<std::vector<BatchScene>> legacy = ParseBatchManifest(
+      "scenes:\n  - id: a\n    cloud: ${GRASP_DATA_DIR}/x.pcd\n", "/m", std::nullopt);
+  ASSERT_FALSE(legacy.ok());
+  EXPECT_EQ(legacy.error().field, "scenes[0].cloud");
+
+  Result<std::vector<BatchScene>> given = ParseBatchManifest(manifest, "/m", "/given/data");
+  ASSERT_TRUE(given.ok()) << given.error().ToString();
+  EXPECT_EQ((*given)[0].plan.scene.cloud_path, "/m/clouds/a.pcd");
+  EXPECT_EQ((*given)[1].plan.scene.cloud_path, "/abs/b.ply");
+  EXPECT_EQ((*given)[2].plan.scene.depth_path, "/m/d.png");
+  EXPECT_EQ((*given)[2].plan.scene.intrinsics_path, "/given/data/cam.json");
+  for (const BatchScene& s : *given) {
+    for (const std::string& path :
+         {s.plan.scene.cloud_path, s.plan.scene.depth_path, s.plan.scene.intrinsics_path}) {
+      EXPECT_EQ(path.find("shared/data"), std::string::npos) << path;
+    }
+  }
+}
+
+// LoadBatchManifest with no data folder: relative paths are the manifest's
+// folder's, whatever the working directory; a ${GRASPD_DATA_DIR} path names
+// the file and the key.
+TEST(BatchManifestTest, LoadWithoutADataFolderUsesOnlyTheManifestsFolder) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "batch_manifest_no_data_dir";
+  fs::create_directories(dir / "sub");
+  std::ofstream(dir / "sub/m.yaml") << "scenes:\n  - id: a\n    cloud: ../clouds/a.pcd\n";
+  std::ofstream(dir / "sub/data.yaml")
+      << "scenes:\n  - id: a\n    cloud: ${GRASPD_DATA_DIR}/clouds/a.pcd\n";
+  Result<std::vector<BatchScene>> ok =
+      LoadBatchManifest((dir / "sub/m.yaml").string(), std::nullopt);
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+  EXPECT_EQ((*ok)[0].plan.scene.cloud_path, (dir / "sub/../clouds/a.pcd").string());
+  Result<std::vector<BatchScene>> data =
+      LoadBatchManifest((dir / "sub/data.yaml").string(), std::nullopt);
+  ASSERT_FALSE(data.ok());
+  EXPECT_EQ(data.error().field, (dir / "sub/data.yaml").string() + ": scenes[0].cloud");
+  Result<std::vector<BatchScene>> given = LoadBatchManifest((dir / "sub/data.yaml").string(), "/d");
+  ASSERT_TRUE(given.ok()) << given.error().ToString();
+  EXPECT_EQ((*given)[0].plan.scene.cloud_path, "/d/clouds/a.pcd");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -136,6 +136,9 @@ AddedCommand AddBatchCommand(CLI::App& app, GraspctlArgs& args) {
       ->required();
   cmd->add_option("--out", batch.out_dir, "folder for the results (created when missing)")
       ->required();
+  cmd->add_option("--data-dir", batch.data_dir,
+                  "folder a manifest's ${GRASPD_DATA_DIR} stands for (default: $GRASPD_DATA_DIR, "
+                  "else $GRASP_DATA_DIR; no built-in default)");
   cmd->add_option("--shard", *shard_text, "I/N: only scenes whose index % N == I");
   cmd->add_option("--shard-index-env", batch.shard_index_env,
                   "read the shard index I from this environment variable (e.g. "
@@ -156,7 +159,9 @@ int RunBatch(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
   const BatchArgs& batch = args.batch;
   Result<BatchShard> shard = ResolveBatchShard(batch);
   if (!shard.ok()) return ReportLocalError(shard.error(), err);
-  Result<std::vector<BatchScene>> scenes = LoadBatchManifest(batch.manifest_path);
+  const std::optional<std::string> data_dir =
+      batch.data_dir.empty() ? BatchDataDir() : std::optional<std::string>(batch.data_dir);
+  Result<std::vector<BatchScene>> scenes = LoadBatchManifest(batch.manifest_path, data_dir);
   if (!scenes.ok()) return ReportLocalError(scenes.error(), err);
   std::error_code ec;
   fs::create_directories(batch.out_dir, ec);

@@ -2,10 +2,13 @@
 // `graspctl batch`: plan grasps for every scene of a manifest (docs/batch.md),
 // one result file per scene, idempotently.
 //
-//   graspctl --server ADDR batch --manifest FILE --out DIR
+//   graspctl --server ADDR batch --manifest FILE --out DIR [--data-dir DIR]
 //       [--shard I/N | --shard-index-env VAR --shards N] [--concurrency C]
 //       [--deadline-ms MS] [--json]
 //
+// --data-dir DIR: what a manifest's leading ${GRASPD_DATA_DIR} stands for
+// (else $GRASPD_DATA_DIR / $GRASP_DATA_DIR; a manifest using it with none of
+// them set is a usage error). Other relative paths are the manifest's folder's.
 // --shard I/N: only the scenes whose index (0-based, manifest order) % N == I.
 // --shard-index-env VAR --shards N: the same with I read from the environment
 // variable VAR when the batch starts (a Kubernetes Indexed Job passes
@@ -25,6 +28,7 @@ namespace graspd::graspctl {
 struct BatchArgs {
   std::string manifest_path;
   std::string out_dir;
+  std::string data_dir;         // --data-dir; empty = from the environment
   int shard_index = 0;          // with --shard
   int shard_count = 1;          // 1 = every scene
   std::string shard_index_env;  // set: shard_index comes from this variable at run time
