@@ -10,5 +10,5 @@ graspd_library(graspd_server_capture
               graspd_server_pool graspd_server_logging graspd_server_models graspd_server_limits
               gRPC::grpc++
   PRIVATE_DEPS graspd_proto_convert graspd_core_io graspd_server_conversion graspd_server_calls
-               opencv_core opencv_imgcodecs opencv_imgproc)
+               graspd_server_planning opencv_core opencv_imgcodecs opencv_imgproc)
 target_include_directories(graspd_server_capture SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -5,6 +5,7 @@
 
 #include "proto/convert/rgbd_conversion.h"
 #include "server/conversion/plan_request_conversion.h"
+#include "server/planning/pipeline_configs.h"
 
 namespace graspd::server {
 namespace {
@@ -64,11 +65,10 @@ MaybeError CountOption(std::uint32_t requested, std::uint32_t fallback, std::uin
   return std::nullopt;
 }
 
-MaybeError ConvertOptions(const v1::CaptureOptions& in, const CaptureConfig& config,
+MaybeError ConvertOptions(const v1::CaptureOptions& in, const ServerConfig& config,
                           CaptureOptions& out) {
+  out = CaptureOptionsFrom(config);  // the server's defaults, as for PLANNER_MULTI_VIEW
   CaptureCleaningOptions& cleaning = out.cleaning;
-  cleaning.knn_epsilon_m = config.default_knn_epsilon_m;
-  cleaning.plane_distance_m = config.default_plane_distance_m;
   if (auto e = OverrideUnlessZero(in.knn_epsilon_m(), cleaning.knn_epsilon_m,
                                   "header.options.knn_epsilon_m")) {
     return e;
@@ -77,17 +77,17 @@ MaybeError ConvertOptions(const v1::CaptureOptions& in, const CaptureConfig& con
                                   "header.options.plane_distance_m")) {
     return e;
   }
-  if (auto e = CountOption(in.knn_k(), config.default_knn_k, kMaxKnnK, "header.options.knn_k",
-                           cleaning.knn_k)) {
+  if (auto e = CountOption(in.knn_k(), static_cast<std::uint32_t>(cleaning.knn_k), kMaxKnnK,
+                           "header.options.knn_k", cleaning.knn_k)) {
     return e;
   }
-  if (auto e = CountOption(in.view_count(), config.default_view_count, kMaxViewCount,
-                           "header.options.view_count", out.views.view_count)) {
+  if (auto e = CountOption(in.view_count(), static_cast<std::uint32_t>(out.views.view_count),
+                           kMaxViewCount, "header.options.view_count", out.views.view_count)) {
     return e;
   }
-  return CountOption(in.max_grasps_per_view(), config.default_max_grasps_per_view,
-                     kMaxGraspsPerView, "header.options.max_grasps_per_view",
-                     out.views.max_grasps_per_view);
+  return CountOption(in.max_grasps_per_view(),
+                     static_cast<std::uint32_t>(out.views.max_grasps_per_view), kMaxGraspsPerView,
+                     "header.options.max_grasps_per_view", out.views.max_grasps_per_view);
 }
 
 Result<std::optional<Eigen::Vector3d>> ConvertUp(const v1::ReconstructCaptureHeader& header) {
@@ -152,7 +152,7 @@ Result<CaptureSettings> ConvertCaptureHeader(const v1::ReconstructCaptureHeader&
     return e;
   }
   s.input.gripper = *gripper;
-  if (auto e = ConvertOptions(header.options(), limits, s.options)) return *e;
+  if (auto e = ConvertOptions(header.options(), config, s.options)) return *e;
   return s;
 }
 

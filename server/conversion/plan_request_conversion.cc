@@ -1,6 +1,7 @@
 #include "server/conversion/plan_request_conversion.h"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "proto/convert/pose_conversion.h"
@@ -24,6 +25,23 @@ MaybeError CheckFinite(const v1::Vector3& v, const std::string& field) {
 }
 
 Eigen::Vector3d ToEigen(const v1::Vector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// PLANNER_MULTI_VIEW plans on one cloud fused from several views: not on one
+// RGB-D frame, and on the one object standing on the ground (no target).
+MaybeError CheckMultiViewRoute(const v1::PlanGraspsRequest& request) {
+  if (request.scene_case() == v1::PlanGraspsRequest::kRgbd) {
+    return InvalidArgument("rgbd",
+                           "one RGB-D frame is a single view; PLANNER_MULTI_VIEW plans on a cloud "
+                           "fused from several views (cloud, cloud_file or scene_name) with their "
+                           "view_poses");
+  }
+  if (request.target().kind_case() != v1::Target::KIND_NOT_SET) {
+    return InvalidArgument("target",
+                           "PLANNER_MULTI_VIEW plans on the one object standing on the ground; "
+                           "leave target unset");
+  }
+  return std::nullopt;
+}
 
 // Which pipeline serves the request (see PlanRoute).
 MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out) {
@@ -62,6 +80,11 @@ MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out)
       }
       out.route = PlanRoute::kGenerative;
       break;
+    case v1::PLANNER_MULTI_VIEW:
+      if (auto e = CheckMultiViewRoute(request)) return e;
+      out.route = PlanRoute::kMultiView;
+      out.planner = v1::PLANNER_MULTI_VIEW;
+      return std::nullopt;
     default:
       return Error{ErrorCode::kUnimplemented, "planner",
                    v1::Planner_Name(planner) + " is not available in this build"};
@@ -69,6 +92,67 @@ MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out)
   out.planner = out.route == PlanRoute::kBox          ? v1::PLANNER_BOX
                 : out.route == PlanRoute::kGenerative ? v1::PLANNER_GENERATIVE
                                                       : v1::PLANNER_ANTIPODAL;
+  return std::nullopt;
+}
+
+// view_poses (X_FC): two or more, not all one view, for PLANNER_MULTI_VIEW; none for the others.
+MaybeError ConvertViewPoses(const v1::PlanGraspsRequest& request, PlanSettings& out) {
+  const int n = request.view_poses_size();
+  if (out.route != PlanRoute::kMultiView) {
+    if (n == 0) return std::nullopt;
+    std::string why = "only PLANNER_MULTI_VIEW takes view poses (got ";
+    why.append(std::to_string(n)).append(")");
+    return InvalidArgument("view_poses", why);
+  }
+  if (n == 0) {
+    return InvalidArgument("view_poses",
+                           "PLANNER_MULTI_VIEW needs the poses of the views the scene was fused "
+                           "from (two or more); got none");
+  }
+  if (n == 1) {
+    return InvalidArgument("view_poses",
+                           "one pose is a single view; PLANNER_MULTI_VIEW needs two or more");
+  }
+  for (int i = 0; i < n; ++i) {
+    std::string field = "view_poses[";
+    field.append(std::to_string(i)).append("]");
+    Result<Pose> X_FC = FromProtoPose(request.view_poses(i), field);
+    if (!X_FC.ok()) return X_FC.error();
+    out.view_poses.push_back(*X_FC);
+  }
+  constexpr double kSamePositionM = 1e-3;
+  constexpr double kSameAngleRad = std::numbers::pi / 180.0;
+  const Pose& first = out.view_poses.front();
+  for (const Pose& X_FC : out.view_poses) {
+    const double moved_m = (X_FC.translation() - first.translation()).norm();
+    const double turned_rad =
+        Eigen::AngleAxisd(first.rotation().transpose() * X_FC.rotation()).angle();
+    if (moved_m > kSamePositionM || turned_rad > kSameAngleRad) return std::nullopt;
+  }
+  std::string why = "all ";
+  why.append(std::to_string(n)).append(" poses are one view (within 1 mm and 1 degree)");
+  return InvalidArgument("view_poses", why);
+}
+
+// PLANNER_MULTI_VIEW cleans with pipeline D's thresholds: of the segmentation
+// options only plane_distance_m applies (the ground plane's RANSAC band).
+MaybeError ApplyMultiViewSegmentation(const v1::SegmentationOptions& s, PlanSettings& out) {
+  if (auto e = OverrideUnlessZero(s.plane_distance_m(), out.multi_view_plane_distance_m,
+                                  "segmentation.plane_distance_m")) {
+    return e;
+  }
+  const std::pair<bool, const char*> unused[] = {
+      {s.voxel_size_m() != 0, "segmentation.voxel_size_m"},
+      {s.cluster_tolerance_m() != 0, "segmentation.cluster_tolerance_m"},
+      {s.min_cluster_points() != 0, "segmentation.min_cluster_points"},
+      {s.box_margin_m() != 0, "segmentation.box_margin_m"}};
+  for (const auto& [set, field] : unused) {
+    if (set) {
+      return InvalidArgument(field,
+                             "not used by PLANNER_MULTI_VIEW (of segmentation only "
+                             "plane_distance_m applies)");
+    }
+  }
   return std::nullopt;
 }
 
@@ -245,6 +329,7 @@ Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,
     return *e;
   }
   if (auto e = ConvertArms(request.arms(), out.arms)) return *e;
+  if (auto e = ConvertViewPoses(request, out)) return *e;
 
   Result<Gripper> gripper = ConvertGripper(request.gripper(), config.default_gripper);
   if (!gripper.ok()) return gripper.error();
@@ -270,7 +355,11 @@ Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,
   out.request.max_objects = max_objects > 0 ? max_objects : config.default_max_objects;
 
   out.planner_config = config.planner;
-  if (auto e = ApplySegmentation(request.segmentation(), out.planner_config)) return *e;
+  if (out.route == PlanRoute::kMultiView) {
+    if (auto e = ApplyMultiViewSegmentation(request.segmentation(), out)) return *e;
+  } else if (auto e = ApplySegmentation(request.segmentation(), out.planner_config)) {
+    return *e;
+  }
   return out;
 }
 

@@ -2,7 +2,8 @@
 // PlanGraspsRequest → what the tabletop planner needs, everything but the
 // scene payload (scene_decoding.h decodes that on a worker). Validation names
 // the offending field: INVALID_ARGUMENT for malformed values (a class target
-// without an RGB-D scene, PLANNER_GENERATIVE on a cloud), UNIMPLEMENTED for a
+// without an RGB-D scene, PLANNER_GENERATIVE on a cloud, PLANNER_MULTI_VIEW on
+// an RGB-D frame or without two or more view_poses), UNIMPLEMENTED for a
 // planner this build cannot run. Zero-valued gripper / limits / segmentation members take the
 // server's defaults. Thread-safe (no shared state).
 
@@ -22,8 +23,9 @@ namespace graspd::server {
 
 // The pipeline a PlanGrasps request runs: kBox (A) on any scene; kAntipodalCloud:
 // A's segmentation with antipodal grasps per object; kDetection (B): an RGB-D
-// frame with a class target; kGenerative (C): a depth planner on an RGB-D frame.
-enum class PlanRoute { kBox, kAntipodalCloud, kDetection, kGenerative };
+// frame with a class target; kGenerative (C): a depth planner on an RGB-D frame; kMultiView:
+// pipeline D's multi-view planner on a cloud fused from several views (PLANNER_MULTI_VIEW).
+enum class PlanRoute { kBox, kAntipodalCloud, kDetection, kGenerative, kMultiView };
 
 struct PlanSettings {
   v1::Planner planner = v1::PLANNER_BOX;  // reported in the response
@@ -34,6 +36,10 @@ struct PlanSettings {
   std::string target_class;        // Target.class_name, when set
   std::map<std::string, SegmentationMethod> method_overrides;
   std::vector<ArmDescription> arms;  // in the scene's frame
+  // kMultiView: view_poses (X_FC, two or more) and segmentation.plane_distance_m
+  // (0 = capture.default_plane_distance_m).
+  std::vector<Pose> view_poses;
+  double multi_view_plane_distance_m = 0.0;
 };
 
 Result<PlanSettings> ConvertPlanSettings(const v1::PlanGraspsRequest& request,

@@ -7,7 +7,7 @@ graspd_library(graspd_server_planning
           grasp_planning_service.cc
   PUBLIC_DEPS graspd_core_common graspd_core_io graspd_core_detection
               graspd_core_object_segmentation graspd_core_pipeline_detection
-              graspd_core_pipeline_generative graspd_server_calls graspd_server_conversion
-              graspd_server_config graspd_server_models graspd_server_scene_store graspd_proto
-              gRPC::grpc++
+              graspd_core_pipeline_generative graspd_core_pipeline_capture graspd_server_calls
+              graspd_server_conversion graspd_server_config graspd_server_models
+              graspd_server_scene_store graspd_proto gRPC::grpc++
   PRIVATE_DEPS graspd_core_pipeline_tabletop graspd_proto_convert graspd_server_metrics)

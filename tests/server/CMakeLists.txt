@@ -38,6 +38,10 @@ target_compile_definitions(graspd_config_binary_test PRIVATE GRASPD_BINARY="$<TA
 add_dependencies(graspd_config_binary_test graspd)
 graspd_test(capture_service_test SOURCES capture_service_test.cc
             DEPS graspd_server_test_support graspd_test_phone_capture graspd_core_capture_files)
+# PlanGrasps with PLANNER_MULTI_VIEW on the fox capture fused by structure from motion.
+graspd_test(multi_view_plan_service_test SOURCES multi_view_plan_service_test.cc
+            DEPS graspd_server_test_support graspd_test_phone_capture graspd_core_capture_sfm
+                 graspd_core_capture graspd_proto_convert)
 add_subdirectory(demonstration)
 add_subdirectory(robot)
 add_subdirectory(metrics)

@@ -199,8 +199,10 @@ const InvalidCase kInvalidCases[] = {
     {"GenerativePlannerOnACloud",
      [](v1::PlanGraspsRequest& r) { r.set_planner(v1::PLANNER_GENERATIVE); },
      grpc::StatusCode::INVALID_ARGUMENT, "planner: PLANNER_GENERATIVE plans on depth images"},
-    {"MultiViewPlanner", [](v1::PlanGraspsRequest& r) { r.set_planner(v1::PLANNER_MULTI_VIEW); },
-     grpc::StatusCode::UNIMPLEMENTED, "planner: PLANNER_MULTI_VIEW"},
+    // Served (tests/server/multi_view_plan_service_test.cc), but only with the views' poses.
+    {"MultiViewPlannerWithoutViewPoses",
+     [](v1::PlanGraspsRequest& r) { r.set_planner(v1::PLANNER_MULTI_VIEW); },
+     grpc::StatusCode::INVALID_ARGUMENT, "view_poses: PLANNER_MULTI_VIEW needs the poses"},
     {"UnknownSceneName", [](v1::PlanGraspsRequest& r) { r.set_scene_name("never-uploaded"); },
      grpc::StatusCode::NOT_FOUND, "scene_name: no uploaded scene named 'never-uploaded'"},
     {"CorruptPcd",

@@ -1,4 +1,5 @@
-// ReconstructCapture: pipeline D end to end (capture_pipeline.h).
+// ReconstructCapture (pipeline D end to end) and PlanCaptureCloud, its stages after the
+// cloud (capture_pipeline.h).
 #include "core/pipelines/capture/capture_pipeline.h"
 
 #include <chrono>
@@ -43,27 +44,37 @@ MaybeError ValidateOptions(const CaptureOptions& o) {
   return std::nullopt;
 }
 
+MaybeError ValidateInput(const Gripper& gripper, const std::optional<Eigen::Vector3d>& up_W,
+                         const CaptureOptions& options) {
+  if (MaybeError e = ValidateGripper(gripper, "gripper")) return e;
+  if (MaybeError e = ValidateOptions(options)) return e;
+  if (up_W && (!up_W->allFinite() || up_W->norm() < 1e-9)) {
+    return InvalidArgument("up_W", "must be a finite non-zero vector");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<CaptureResult> ReconstructCapture(const CaptureInput& input, const CaptureOptions& options,
                                          const DepthGraspPlanner* planner, const StopToken& stop) {
-  if (MaybeError e = ValidateGripper(input.gripper, "gripper")) return *e;
-  if (MaybeError e = ValidateOptions(options)) return *e;
-  if (input.up_W && (!input.up_W->allFinite() || input.up_W->norm() < 1e-9)) {
-    return InvalidArgument("up_W", "must be a finite non-zero vector");
-  }
-  CaptureResult result;
+  if (MaybeError e = ValidateInput(input.gripper, input.up_W, options)) return *e;
   const auto t_all = Clock::now();
-  std::vector<Pose> cameras;
-  for (const CaptureFrame& f : input.frames) cameras.push_back(f.X_WC);
+  CaptureCloudInput cloud_input;
+  cloud_input.frame_id = input.frame_id;
+  cloud_input.up_W = input.up_W;
+  cloud_input.gripper = input.gripper;
+  for (const CaptureFrame& f : input.frames) cloud_input.X_WC.push_back(f.X_WC);
 
   // 1. The cloud: given, or by structure from motion.
-  PointCloud cloud;
+  std::vector<StageTiming> sfm_timings;
+  std::size_t frames_used = 0;
+  std::vector<std::string> warnings;
+  std::optional<PointCloud> sparse_W;
   if (input.cloud_W) {
     if (input.cloud_W->CountFinite() == 0) {
       return InvalidArgument("cloud", "empty or without a finite point");
     }
-    cloud = *input.cloud_W;
   } else {
     Result<SparseReconstruction> sparse =
         ReconstructSparse(input.frames, input.camera, options.sfm, stop);
@@ -71,24 +82,56 @@ Result<CaptureResult> ReconstructCapture(const CaptureInput& input, const Captur
     for (const StageTiming& t : sparse->timings) {
       // "sfm_features" → "sfm.features".
       const bool prefixed = t.stage.rfind("sfm_", 0) == 0;
-      result.timings.push_back({"sfm." + t.stage.substr(prefixed ? 4 : 0), t.ms});
+      std::string stage = "sfm.";
+      stage.append(t.stage.substr(prefixed ? 4 : 0));
+      sfm_timings.push_back({std::move(stage), t.ms});
     }
-    result.frames_used = sparse->frames_used;
-    result.warnings = sparse->warnings;
-    cloud = std::move(sparse->points_W);
+    frames_used = sparse->frames_used;
+    warnings = std::move(sparse->warnings);
+    if (sparse->points_W.CountFinite() == 0) {
+      CaptureResult result;
+      result.timings = std::move(sfm_timings);
+      result.frames_used = frames_used;
+      result.warnings = std::move(warnings);
+      result.reason = "structure from motion found no points";
+      return result;
+    }
+    sparse_W = std::move(sparse->points_W);
   }
-  // Only finite points from here on (indices below refer to `points`).
+
+  // 2. … 6. The ground, the object, its box, the views and their grasps.
+  Result<CaptureResult> result = PlanCaptureCloud(input.cloud_W ? *input.cloud_W : *sparse_W,
+                                                  cloud_input, options, planner, stop);
+  if (!result.ok()) return result;
+  result->frames_used = frames_used;
+  result->warnings = std::move(warnings);
+  result->timings.insert(result->timings.begin(), sfm_timings.begin(), sfm_timings.end());
+  result->timings.push_back({"total", MillisecondsSince(t_all)});
+  return result;
+}
+
+Result<CaptureResult> PlanCaptureCloud(const PointCloud& cloud_W, const CaptureCloudInput& input,
+                                       const CaptureOptions& options,
+                                       const DepthGraspPlanner* planner, const StopToken& stop) {
+  if (MaybeError e = ValidateInput(input.gripper, input.up_W, options)) return *e;
+  CaptureResult result;
+  const std::vector<Pose>& cameras = input.X_WC;
+
+  // Only finite points inside the workspace from here on (indices below refer to `points`).
   std::vector<Eigen::Vector3f> points;
   std::vector<Rgb> colors;
-  points.reserve(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    if (!IsFinite(cloud.points[i])) continue;
-    points.push_back(cloud.points[i]);
-    if (cloud.has_colors()) colors.push_back(cloud.colors[i]);
+  points.reserve(cloud_W.size());
+  const bool colored = cloud_W.has_colors();
+  for (std::size_t i = 0; i < cloud_W.size(); ++i) {
+    const Eigen::Vector3f& p = cloud_W.points[i];
+    if (!IsFinite(p) || (input.workspace_W && !input.workspace_W->Contains(p))) continue;
+    points.push_back(p);
+    if (colored) colors.push_back(cloud_W.colors[i]);
   }
   result.sparse_points = points.size();
   if (points.empty()) {
-    result.reason = "structure from motion found no points";
+    result.reason =
+        input.workspace_W ? "no finite point inside the workspace" : "no finite point in the cloud";
     return result;
   }
   if (MaybeError e = stop.Check("plane")) return *e;
@@ -132,12 +175,12 @@ Result<CaptureResult> ReconstructCapture(const CaptureInput& input, const Captur
     return result;
   }
   std::vector<Eigen::Vector3f> object_points;
+  std::vector<Rgb> object_colors;
   object_points.reserve(object.indices.size());
   for (std::uint32_t i : object.indices) {
     object_points.push_back(points[i]);
-    if (!colors.empty()) result.object_W.colors.push_back(colors[i]);
+    if (!colors.empty()) object_colors.push_back(colors[i]);
   }
-  std::vector<Rgb> object_colors = std::move(result.object_W.colors);
   result.object_W = PointCloud::Unorganized(std::move(object_points), input.frame_id);
   result.object_W.colors = std::move(object_colors);
 
@@ -158,7 +201,6 @@ Result<CaptureResult> ReconstructCapture(const CaptureInput& input, const Captur
   result.grasps_W = std::move(plan->grasps_W);
   for (Grasp& g : result.grasps_W) g.planner = g.planner.empty() ? "capture" : g.planner;
   if (result.grasps_W.empty()) result.reason = plan->reason;
-  result.timings.push_back({"total", MillisecondsSince(t_all)});
   return result;
 }
 

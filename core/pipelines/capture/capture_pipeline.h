@@ -72,8 +72,38 @@ struct CaptureResult {
 // or no finite point) and "gripper.<member>". A capture with no ground plane
 // or nothing standing on it (a blank wall) is OK with no grasps and a reason.
 // `planner` may be null (antipodal sampling on the object cloud instead).
+// Everything after the cloud is PlanCaptureCloud.
 Result<CaptureResult> ReconstructCapture(const CaptureInput& input, const CaptureOptions& options,
                                          const DepthGraspPlanner* planner,
                                          const StopToken& stop = {});
+
+// What pipeline D plans on once it has a cloud in W.
+struct CaptureCloudInput {
+  std::string frame_id;  // W
+  // The cameras the cloud was seen from (may be empty): they say which side of
+  // the ground is up when up_W is not given, and locate the capture's focus
+  // (ground_object_extractor.h); with fewer than two the object is the largest
+  // cluster standing on the ground.
+  std::vector<Pose> X_WC;
+  std::optional<Eigen::Vector3d> up_W;        // against gravity, when known
+  std::optional<AxisAlignedBox> workspace_W;  // points outside are ignored; none = all
+  Gripper gripper;
+};
+
+// Pipeline D from a cloud in W (the stages after structure from motion, shared
+// by ReconstructCapture and PlanGrasps' PLANNER_MULTI_VIEW): the finite points
+// inside the workspace → RANSAC ground plane → kNN outlier removal → the
+// object → its box standing on the ground → PlanMultiView. Fills every member
+// of CaptureResult but frames_used and warnings; sparse_points = the points
+// planned on; timings "plane", "outliers", "object", "box", "render",
+// "inpaint", "plan". Errors: INVALID_ARGUMENT naming "gripper.<member>",
+// "up_W", "cleaning.<member>" or "views.<member>"; the planner's;
+// DEADLINE_EXCEEDED / CANCELLED from `stop` between stages. No finite point
+// (in the workspace), no ground plane or nothing standing on it is OK with no
+// grasps and a reason. `planner` may be null (antipodal sampling instead).
+Result<CaptureResult> PlanCaptureCloud(const PointCloud& cloud_W, const CaptureCloudInput& input,
+                                       const CaptureOptions& options,
+                                       const DepthGraspPlanner* planner,
+                                       const StopToken& stop = {});
 
 }  // namespace graspd

@@ -148,6 +148,49 @@ TEST(CapturePipelineTest, BadGripperAndOptionsAreNamed) {
   EXPECT_EQ(r.error().field, "views.view_count");
 }
 
+// PlanCaptureCloud is ReconstructCapture after the cloud (PlanGrasps'
+// PLANNER_MULTI_VIEW calls it): the same object, ground and grasps from the
+// same cloud and cameras; a workspace keeps only what is inside it.
+TEST(CapturePipelineTest, PlanCaptureCloudIsReconstructCaptureFromTheCloud) {
+  const SyntheticCapture s = MakeSyntheticCapture(true);
+  const CaptureInput input = InputOf(s);
+  Result<CaptureResult> whole = ReconstructCapture(input, CaptureOptions{}, nullptr);
+  ASSERT_TRUE(whole.ok()) << whole.error().message;
+  CaptureCloudInput cloud_input;
+  cloud_input.frame_id = "W";
+  cloud_input.X_WC = s.cameras_W;
+  cloud_input.gripper = input.gripper;
+  Result<CaptureResult> r = PlanCaptureCloud(s.cloud_W, cloud_input, CaptureOptions{}, nullptr);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->sparse_points, whole->sparse_points);
+  EXPECT_EQ(r->object_W.size(), whole->object_W.size());
+  EXPECT_EQ(r->ground_inliers, whole->ground_inliers);
+  EXPECT_TRUE(r->object_box_W.X_FB.isApprox(whole->object_box_W.X_FB, 1e-9));
+  ASSERT_EQ(r->grasps_W.size(), whole->grasps_W.size());
+  for (std::size_t i = 0; i < r->grasps_W.size(); ++i) {
+    EXPECT_TRUE(r->grasps_W[i].X_FG.isApprox(whole->grasps_W[i].X_FG, 1e-9)) << i;
+  }
+  ExpectGraspsOnTheBox(*r, s, input.gripper);
+
+  // A workspace around the box and a strip of the table: the box's points and
+  // the grasps stay, the clutter elsewhere is gone.
+  const Eigen::Vector3d centre = s.box_W.X_FB.translation();
+  cloud_input.workspace_W = AxisAlignedBox{centre - Eigen::Vector3d(0.2, 0.2, 0.2),
+                                           centre + Eigen::Vector3d(0.2, 0.2, 0.2)};
+  Result<CaptureResult> cropped =
+      PlanCaptureCloud(s.cloud_W, cloud_input, CaptureOptions{}, nullptr);
+  ASSERT_TRUE(cropped.ok()) << cropped.error().message;
+  EXPECT_LT(cropped->sparse_points, whole->sparse_points);
+  ExpectGraspsOnTheBox(*cropped, s, input.gripper);
+  cloud_input.workspace_W =
+      AxisAlignedBox{Eigen::Vector3d::Constant(50.0), Eigen::Vector3d::Constant(51.0)};
+  Result<CaptureResult> empty = PlanCaptureCloud(s.cloud_W, cloud_input, CaptureOptions{}, nullptr);
+  ASSERT_TRUE(empty.ok()) << empty.error().message;
+  EXPECT_EQ(empty->sparse_points, 0u);
+  EXPECT_TRUE(empty->grasps_W.empty());
+  EXPECT_EQ(empty->reason, "no finite point inside the workspace");
+}
+
 TEST(CapturePipelineTest, StopTokenCancels) {
   const SyntheticCapture s = MakeSyntheticCapture(true);
   const StopToken stop([] { return std::optional<ErrorCode>(ErrorCode::kCancelled); });
