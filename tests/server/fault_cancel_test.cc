@@ -1,6 +1,7 @@
 // Clients that cancel unary PlanGrasps calls in flight: while queued, while
 // running, and at arbitrary moments. Every call ends CANCELLED (or OK when it
-// won the race), every started plan ends, and the pool drains.
+// won the race, but never all of them), every started plan ends, and the pool
+// drains.
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -103,7 +104,14 @@ TEST(FaultCancelTest, CancelsAtArbitraryMomentsEndCancelledOrOk) {
     });
   }
   for (auto& t : clients) t.join();
-  EXPECT_EQ(seen.size(), 32u);
+  ASSERT_EQ(seen.size(), 32u);
+  // The fault happened: a cancel issued before the call starts (delay 0, three
+  // of these 32; gRPC cancels the call as it starts) or while the call is
+  // queued or planning (one plan of this 104k-point cloud takes tens of ms and
+  // four clients share two workers) ends it CANCELLED. A run in which every
+  // call won its race proves nothing about cancellation.
+  ASSERT_GT(seen.count(grpc::StatusCode::CANCELLED), 0u)
+      << "no call was cancelled: " << seen.count(grpc::StatusCode::OK) << " of 32 OK";
   ExpectOnlyCodes(seen, {grpc::StatusCode::OK, grpc::StatusCode::CANCELLED});
   ExpectServerRecovered(server);
   ExpectEveryPlanEnded(server);
