@@ -3,6 +3,7 @@
 // answered; nothing ends INTERNAL or UNKNOWN, and the server recovers.
 #include <atomic>
 #include <condition_variable>
+#include <latch>
 #include <mutex>
 #include <thread>
 
@@ -82,18 +83,34 @@ TEST_F(FaultOverloadTest, CallsBeyondWorkersAndQueueAreRefusedTheRestAnswered) {
   ExpectServerRecovered(server);
 }
 
-// Free-running: 24 clients, 3 calls each, deadlines short enough that some
-// queued calls expire. Only OK, RESOURCE_EXHAUSTED and DEADLINE_EXCEEDED.
+// Free-running: 24 clients released together, 3 calls each, against one
+// worker and a queue of one, deadlines short enough that some queued calls
+// expire. Only OK, RESOURCE_EXHAUSTED and DEADLINE_EXCEEDED, and the overload
+// happened: with 24 calls arriving at once and room for two, the pool refuses
+// calls (every call OK would need the clients to take turns). The per-client
+// limit (limits.max_in_flight_per_client, 16, and every client here is
+// 127.0.0.1) is raised so that the refusals counted are the pool's.
 TEST_F(FaultOverloadTest, FreeRunningOverloadOnlyGivesOkExhaustedOrDeadline) {
-  TestServer server;
+  ServerConfig config = TestConfig();
+  config.worker_threads = 1;
+  config.queue_capacity = 1;
+  config.limits.max_in_flight_per_client = 1000;
+  TestServer server(config);
   const v1::PlanGraspsRequest request = CloudFileRequest(TableMugBytes());
+  constexpr int kClients = 24, kCallsPerClient = 3;
   std::mutex mu;
   std::multiset<grpc::StatusCode> seen;
+  int queue_full = 0;  // RESOURCE_EXHAUSTED from the planning pool
+  std::latch start(kClients);
   std::vector<std::thread> clients;
-  for (int c = 0; c < 24; ++c) {
+  for (int c = 0; c < kClients; ++c) {
     clients.emplace_back([&, c] {
-      auto stub = v1::GraspPlanningService::NewStub(FreshChannel(server));
-      for (int i = 0; i < 3; ++i) {
+      const std::shared_ptr<grpc::Channel> channel = FreshChannel(server);
+      // Connected before the start, so that the first calls arrive together.
+      channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(30));
+      auto stub = v1::GraspPlanningService::NewStub(channel);
+      start.arrive_and_wait();
+      for (int i = 0; i < kCallsPerClient; ++i) {
         grpc::ClientContext context;
         context.set_deadline(std::chrono::system_clock::now() +
                              std::chrono::milliseconds(c % 2 == 0 ? 300 : 30'000));
@@ -101,11 +118,20 @@ TEST_F(FaultOverloadTest, FreeRunningOverloadOnlyGivesOkExhaustedOrDeadline) {
         const grpc::Status s = stub->PlanGrasps(&context, request, &response);
         std::lock_guard<std::mutex> lock(mu);
         seen.insert(s.error_code());
+        if (s.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED &&
+            s.error_message().find("planning queue full") != std::string::npos) {
+          ++queue_full;
+        }
       }
     });
   }
   for (auto& t : clients) t.join();
-  EXPECT_EQ(seen.size(), 72u);
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(kClients * kCallsPerClient));
+  ASSERT_GT(queue_full, 0) << "the pool refused no call: " << seen.count(grpc::StatusCode::OK)
+                           << " OK, " << seen.count(grpc::StatusCode::RESOURCE_EXHAUSTED)
+                           << " RESOURCE_EXHAUSTED, "
+                           << seen.count(grpc::StatusCode::DEADLINE_EXCEEDED)
+                           << " DEADLINE_EXCEEDED";
   ExpectOnlyCodes(seen, kOverloadCodes);
   ExpectServerRecovered(server);
   ExpectEveryPlanEnded(server);
