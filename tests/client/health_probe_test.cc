@@ -100,12 +100,29 @@ TEST(HealthProbeTest, NothingListeningExitsOneQuickly) {
 
 TEST(HealthProbeTest, SilentPeerExitsOneWithinTimeout) {
   // The kernel accepts the TCP connection into the backlog, but nothing ever
-  // speaks HTTP/2: only the deadline ends the check.
+  // speaks HTTP/2: only the deadline ends the check. The bound sits well below
+  // the probe's default deadline (2000 ms), so a probe that ignored
+  // --timeout-ms would fail it; the time a loaded machine adds to starting a
+  // process is taken out by keeping the fastest of up to three runs.
+  constexpr int kTimeoutMs = 400, kBoundMs = 1500;
   const LoopbackSocket silent(/*listen=*/true);
-  const ProbeRun run = RunProbe("--address " + silent.address() + " --timeout-ms 400");
-  EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_FALSE(run.output.empty());
-  EXPECT_LT(run.elapsed.count(), 400 + 5000) << "process start and exit aside, bounded";
+  const std::string args =
+      "--address " + silent.address() + " --timeout-ms " + std::to_string(kTimeoutMs);
+  ProbeRun fastest;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const ProbeRun run = RunProbe(args);
+    EXPECT_EQ(run.exit_code, 1) << run.output;
+    EXPECT_NE(run.output.find("DEADLINE_EXCEEDED"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(std::string("(").append(silent.address()).append(")")),
+              std::string::npos)
+        << run.output;
+    EXPECT_GE(run.elapsed.count(), kTimeoutMs - 50)
+        << "answered before its deadline: " << run.output;
+    if (attempt == 0 || run.elapsed < fastest.elapsed) fastest = run;
+    if (fastest.elapsed.count() < kBoundMs) break;
+  }
+  EXPECT_LT(fastest.elapsed.count(), kBoundMs)
+      << "the probe did not keep --timeout-ms " << kTimeoutMs << ": " << fastest.output;
 }
 
 TEST(HealthProbeTest, TcpModeChecksThePortOnly) {
