@@ -52,8 +52,21 @@ int WaitExit(pid_t pid) {
   return -2;
 }
 
+// Hex of the bytes, for failure messages (the Modbus reply is binary).
+std::string Hex(const std::string& bytes) {
+  std::string out;
+  char byte[4];
+  for (const char c : bytes) {
+    std::snprintf(byte, sizeof byte, "%02x ", static_cast<unsigned char>(c));
+    out.append(byte);
+  }
+  return out;
+}
+
+// Starts the simulator, sends `request` and requires exactly `expected_reply`
+// back, then stops it with SIGTERM.
 void ExpectServesAndStops(const std::string& type, const std::string& request,
-                          std::size_t reply_bytes) {
+                          const std::string& expected_reply) {
   Child child = Spawn({"--type", type, "--port", "0", "--object-width-m", "0.05"});
   ASSERT_GT(child.pid, 0);
   ASSERT_NE(child.out, nullptr);
@@ -63,21 +76,29 @@ void ExpectServesAndStops(const std::string& type, const std::string& request,
                                                 milliseconds(1000));
   ASSERT_TRUE(stream.ok());
   ASSERT_FALSE(stream->WriteAll(request));
-  std::vector<std::uint8_t> reply(reply_bytes);
-  EXPECT_FALSE(stream->ReadExact(reply.data(), reply.size(), milliseconds(2000)));
+  std::string reply(expected_reply.size(), '\0');
+  EXPECT_FALSE(stream->ReadExact(reinterpret_cast<std::uint8_t*>(reply.data()), reply.size(),
+                                 milliseconds(2000)));
+  EXPECT_EQ(Hex(reply), Hex(expected_reply));
   ::kill(child.pid, SIGTERM);
   EXPECT_EQ(WaitExit(child.pid), 0);
   std::fclose(child.out);
 }
 
 TEST(GripperSimMainTest, RobotiqAnnouncesItsPortServesAndExitsOnSigterm) {
-  ExpectServesAndStops("robotiq_2f85", "GET STA\n", 6);  // "STA 0\n"
+  // Not activated yet: activation status 0 (robot_bridge/grippers/robotiq_2f_protocol.h).
+  ExpectServesAndStops("robotiq_2f85", "GET STA\n", "STA 0\n");
 }
 
 TEST(GripperSimMainTest, OnRobotAnnouncesItsPortServesAndExitsOnSigterm) {
-  // Read holding register 267, unit 65: 7-byte header + 0x03, count, one word.
+  // Read holding register 267 (actual width, 0.1 mm), unit 65
+  // (robot_bridge/grippers/onrobot_rg_registers.h).
   const std::string request("\x00\x01\x00\x00\x00\x06\x41\x03\x01\x0b\x00\x01", 12);
-  ExpectServesAndStops("onrobot_rg6", request, 11);
+  // MBAP header: transaction 1 echoed, protocol 0, 5 bytes follow, unit 65; then
+  // function 0x03, 2 data bytes, the width: an RG6 starts fully open, 160 mm =
+  // 1600 = 0x0640 (the 50 mm object is between the fingers, not yet gripped).
+  const std::string reply("\x00\x01\x00\x00\x00\x05\x41\x03\x02\x06\x40", 11);
+  ExpectServesAndStops("onrobot_rg6", request, reply);
 }
 
 TEST(GripperSimMainTest, BadArgumentsExitWithUsage) {
