@@ -91,13 +91,15 @@ void ExpectSameSegments(const std::vector<Result<ObjectSegment>>& a,
     EXPECT_EQ(a[i]->handle.points, b[i]->handle.points) << i;
     EXPECT_EQ(a[i]->reason, b[i]->reason) << i;
     EXPECT_EQ(a[i]->cylinder.has_value(), b[i]->cylinder.has_value()) << i;
-    if (a[i]->cylinder) {
+    EXPECT_EQ(a[i]->sphere.has_value(), b[i]->sphere.has_value()) << i;
+    EXPECT_EQ(a[i]->plane.has_value(), b[i]->plane.has_value()) << i;
+    if (a[i]->cylinder && b[i]->cylinder) {
       EXPECT_EQ(a[i]->cylinder->radius_m, b[i]->cylinder->radius_m);
     }
-    if (a[i]->sphere) {
+    if (a[i]->sphere && b[i]->sphere) {
       EXPECT_EQ(a[i]->sphere->center_F, b[i]->sphere->center_F);
     }
-    if (a[i]->plane) {
+    if (a[i]->plane && b[i]->plane) {
       EXPECT_EQ(a[i]->plane->normal, b[i]->plane->normal);
     }
   }
@@ -107,6 +109,29 @@ TEST(SegmentObjects, OneTwoAndManyThreadsGiveTheSameSegments) {
   const std::vector<LabelledCloud> objects = Frame();
   const ClassMethodTable& table = ClassMethodTable::BuiltIn();
   const auto serial = SegmentObjects(objects, table, TableContext(), {}, 1);
+  // The reference itself is a real segmentation, not six errors alike: every
+  // object but the broken cloud (2) segments, the four with points into
+  // non-empty segments with their shape, the empty "person" (4) into nothing.
+  ASSERT_EQ(serial.size(), objects.size());
+  std::size_t segmented = 0;
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    if (i == 2) {
+      EXPECT_FALSE(serial[i].ok());
+      continue;
+    }
+    ASSERT_TRUE(serial[i].ok()) << i << ": " << serial[i].error().ToString();
+    if (i == 4) {
+      EXPECT_TRUE(serial[i]->points.empty());
+      continue;
+    }
+    EXPECT_FALSE(serial[i]->points.empty()) << i << ": " << serial[i]->reason;
+    if (!serial[i]->points.empty()) ++segmented;
+  }
+  EXPECT_EQ(segmented, 4u);
+  EXPECT_TRUE(serial[0]->cylinder.has_value()) << serial[0]->reason;
+  EXPECT_TRUE(serial[1]->sphere.has_value()) << serial[1]->reason;
+  EXPECT_TRUE(serial[3]->plane.has_value()) << serial[3]->reason;
+  EXPECT_GT(serial[5]->handle.size(), 30u) << serial[5]->reason;
   ExpectSameSegments(serial, SegmentObjects(objects, table, TableContext(), {}, 2));
   ExpectSameSegments(serial, SegmentObjects(objects, table, TableContext(), {}, 16));
   ExpectSameSegments(serial, SegmentObjects(objects, table, TableContext(), {}, 0));
