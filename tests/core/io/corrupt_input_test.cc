@@ -62,7 +62,10 @@ std::vector<Sample> SmallSamples() {
                CloudFileFormat::kPly, true)};
 }
 
-std::vector<Sample> RealSamples() {
+// The seven real files. Under CI=true each one that is missing fails the
+// calling test; elsewhere its path is added to `missing` (the test runs on
+// what there is and then reports itself skipped, see SkipIfMissing).
+std::vector<Sample> RealSamples(std::vector<std::string>& missing) {
   struct File {
     const char* path;
     bool binary;
@@ -77,12 +80,29 @@ std::vector<Sample> RealSamples() {
   std::vector<Sample> out;
   for (const File& f : files) {
     const auto path = testing::DataPath(f.path);
-    if (!std::filesystem::exists(path)) continue;
+    if (!std::filesystem::exists(path)) {
+      if (testing::InCi()) {
+        ADD_FAILURE() << "required data file missing (CI=true): " << path.string();
+      } else {
+        missing.push_back(path.string());
+      }
+      continue;
+    }
     const CloudFileFormat format =
         path.extension() == ".ply" ? CloudFileFormat::kPly : CloudFileFormat::kPcd;
     out.push_back(Make(f.path, testing::ReadFileBytes(path), format, f.binary));
   }
   return out;
+}
+
+// Outside CI, after a test ran on what there was: marks it skipped (GTEST_SKIP
+// from a helper still marks the test) when real files were missing, so that a
+// run without them does not report the whole test as passed.
+void SkipIfMissing(const std::vector<std::string>& missing) {
+  if (missing.empty()) return;
+  std::string names;
+  for (const std::string& m : missing) names.append(" ").append(m);
+  GTEST_SKIP() << "data files missing, set GRASP_DATA_DIR:" << names;
 }
 
 // Either a consistent cloud or a proper INVALID_ARGUMENT.
@@ -99,8 +119,8 @@ Result<PointCloud> Read(const Sample& s, std::string_view bytes) {
 }
 
 TEST(CorruptInputTest, TruncationAtManyLengths) {
-  std::vector<Sample> samples = RealSamples();
-  ASSERT_FALSE(samples.empty() && testing::InCi());
+  std::vector<std::string> missing;
+  std::vector<Sample> samples = RealSamples(missing);
   for (Sample& s : SmallSamples()) samples.push_back(std::move(s));
   for (const Sample& s : samples) {
     ASSERT_GT(s.data_offset, 0u) << s.name;
@@ -126,11 +146,13 @@ TEST(CorruptInputTest, TruncationAtManyLengths) {
       }
     }
   }
+  SkipIfMissing(missing);
 }
 
 TEST(CorruptInputTest, HeaderByteFlips) {
   std::vector<Sample> samples = SmallSamples();
-  for (Sample& s : RealSamples()) {
+  std::vector<std::string> missing;
+  for (Sample& s : RealSamples(missing)) {
     // Every flip re-reads the whole file: keep to the small ones and the one
     // compressed organized scene.
     if (s.bytes.size() < 300'000 || s.name.find("table_scene") != std::string::npos) {
@@ -148,6 +170,7 @@ TEST(CorruptInputTest, HeaderByteFlips) {
       }
     }
   }
+  SkipIfMissing(missing);
 }
 
 TEST(CorruptInputTest, LzfDataByteFlips) {
