@@ -51,10 +51,18 @@ TEST(EvalCornellCommandTest, AnalyticPlannerPrintsAJsonReport) {
   const nlohmann::json j = nlohmann::json::parse(out.str());
   EXPECT_EQ(j["samples"], 3);
   EXPECT_EQ(j["planner"], "analytic_depth");
-  EXPECT_GE(j["correct"].get<int>(), 0);
-  EXPECT_TRUE(j.contains("success_rate"));
+  // Measured on the real data: the analytic planner's best grasp matches a
+  // positive rectangle on each of pcd0100-pcd0102 (35/50 over the whole set,
+  // bench/RESULTS.md); the summary agrees with the per-sample verdicts.
+  EXPECT_EQ(j["correct"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(j["success_rate"].get<double>(), 1.0);
   EXPECT_TRUE(j["mean_stage_ms"].contains("maps"));
-  EXPECT_EQ(j["per_sample"].size(), 3u);
+  ASSERT_EQ(j["per_sample"].size(), 3u);
+  int correct_samples = 0;
+  for (const nlohmann::json& s : j["per_sample"]) {
+    if (s["correct"].get<bool>()) ++correct_samples;
+  }
+  EXPECT_EQ(correct_samples, j["correct"].get<int>());
 }
 
 TEST(EvalCornellCommandTest, NetworkPlannerRunsThroughTheCommand) {

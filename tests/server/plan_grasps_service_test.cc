@@ -1,5 +1,6 @@
 // PlanGrasps over a real loopback server: happy paths on real data, request
 // ids, and the error codes the API promises.
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -16,10 +17,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 class PlanGraspsServiceTest : public ::testing::Test {
  protected:
+  // Also records the call's wall time seen by the client in last_call_ms_.
   grpc::Status Plan(const v1::PlanGraspsRequest& request, v1::PlanGraspsResponse* response) {
     grpc::ClientContext context;
     context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
-    return server_.stub().PlanGrasps(&context, request, response);
+    const auto start = std::chrono::steady_clock::now();
+    grpc::Status status = server_.stub().PlanGrasps(&context, request, response);
+    last_call_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return status;
   }
   static std::string TableMug() {
     return graspd::testing::ReadFileBytes(graspd::testing::DataPath("clouds/gpd/table_mug.pcd"));
@@ -31,9 +37,11 @@ class PlanGraspsServiceTest : public ::testing::Test {
     return request;
   }
   TestServer server_;
+  double last_call_ms_ = 0.0;
 };
 
-void ExpectPlannedMugScene(const v1::PlanGraspsResponse& response) {
+// `call_ms`: the wall time the client measured around the call.
+void ExpectPlannedMugScene(const v1::PlanGraspsResponse& response, double call_ms) {
   EXPECT_EQ(response.frame_id(), "camera");
   EXPECT_EQ(response.planner(), v1::PLANNER_BOX);
   EXPECT_GT(response.input_points(), 10000u);
@@ -50,15 +58,25 @@ void ExpectPlannedMugScene(const v1::PlanGraspsResponse& response) {
   const v1::Quaternion& q = best.pose().orientation();
   EXPECT_NEAR(q.x() * q.x() + q.y() * q.y() + q.z() * q.z() + q.w() * q.w(), 1.0, 1e-6);
   EXPECT_EQ(response.objects(0).collision_box().frame_id(), "camera");
+  // Every stage of pipeline A ran and took time; the stages follow one another
+  // inside the call, so they add up to no more than the server's total, which
+  // is no more than the client's wall time around the call.
   std::set<std::string> stages;
+  double stage_sum_ms = 0.0;
   for (const v1::StageTiming& t : response.stage_timings()) {
     stages.insert(t.stage());
-    EXPECT_GE(t.ms(), 0.0) << t.stage();
+    EXPECT_GT(t.ms(), 0.0) << t.stage();
+    stage_sum_ms += t.ms();
   }
-  EXPECT_TRUE(stages.contains("decode"));
-  EXPECT_TRUE(stages.contains("queue_wait"));
-  EXPECT_GE(stages.size(), 4u);
+  for (const char* stage :
+       {"queue_wait", "decode", "crop", "downsample", "plane", "cluster", "boxes", "grasps"}) {
+    EXPECT_TRUE(stages.contains(stage)) << stage;
+  }
+  EXPECT_EQ(stages.size(), static_cast<std::size_t>(response.stage_timings_size()))
+      << "a stage reported twice";
   EXPECT_GT(response.total_ms(), 0.0);
+  EXPECT_LE(stage_sum_ms, response.total_ms());
+  EXPECT_LE(response.total_ms(), call_ms);
   EXPECT_FALSE(response.request_id().empty());
 }
 
@@ -68,7 +86,7 @@ TEST_F(PlanGraspsServiceTest, PlansOnPcdBytes) {
   v1::PlanGraspsResponse response;
   grpc::Status status = Plan(CloudFileRequest(TableMug()), &response);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  ExpectPlannedMugScene(response);
+  ExpectPlannedMugScene(response, last_call_ms_);
 }
 
 TEST_F(PlanGraspsServiceTest, PlansOnPackedCloudWithSameAnswer) {
@@ -79,7 +97,7 @@ TEST_F(PlanGraspsServiceTest, PlansOnPackedCloudWithSameAnswer) {
   v1::PlanGraspsResponse from_packed, from_file;
   grpc::Status status = Plan(packed, &from_packed);
   ASSERT_TRUE(status.ok()) << status.error_message();
-  ExpectPlannedMugScene(from_packed);
+  ExpectPlannedMugScene(from_packed, last_call_ms_);
   ASSERT_TRUE(Plan(CloudFileRequest(TableMug()), &from_file).ok());
   // Same points, same planner: the same objects and grasps.
   ASSERT_EQ(from_packed.objects_size(), from_file.objects_size());
