@@ -7,7 +7,9 @@
 # requires the server to exit 0.
 # Usage: scripts/e2e_demo_test.sh BUILD_DIR
 #   GRASPD_BIN / GRASPCTL_BIN override the binaries (CTest passes both);
-#   GRASP_DATA_DIR overrides the data folder. Under CI=true missing data fails.
+#   GRASP_DATA_DIR overrides the data folder. Under CI=true missing data fails;
+#   elsewhere the rest still runs and the script then exits 77, which CTest
+#   reports as skipped (SKIP_RETURN_CODE in tests/client/CMakeLists.txt).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -75,6 +77,7 @@ head -n 1 "$WORK/example.ply" | grep -qx "ply" || fail "--ply did not write a PL
 echo "ok: example PNG and PLY written"
 
 MUG="$DATA/clouds/gpd/table_mug.pcd"
+SKIPPED=""
 if [[ -f "$MUG" ]]; then
   "$GRASPCTL" --server "$ADDR" plan --cloud "$MUG" --json >"$WORK/mug.json" ||
     fail "graspctl plan --cloud table_mug.pcd failed"
@@ -83,6 +86,7 @@ elif [[ "${CI:-}" == "true" ]]; then
   fail "required data file missing (CI=true): $MUG"
 else
   echo "skip: $MUG missing (set GRASP_DATA_DIR)"
+  SKIPPED="$MUG"
 fi
 
 kill -TERM "$SERVER_PID"
@@ -93,4 +97,8 @@ set -e
 SERVER_PID=""
 [[ $RC -eq 0 ]] || fail "graspd exited $RC after SIGTERM, expected 0"
 echo "ok: graspd exited 0 after SIGTERM"
+if [[ -n "$SKIPPED" ]]; then
+  echo "SKIP: the rest passed, but $SKIPPED is missing (set GRASP_DATA_DIR)"
+  exit 77  # CTest SKIP_RETURN_CODE outside CI
+fi
 echo "PASS"

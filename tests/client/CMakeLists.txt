@@ -21,6 +21,7 @@ if(TARGET graspd AND TARGET graspctl)
            COMMAND bash ${GRASPD_ROOT}/scripts/e2e_demo_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(e2e_demo_test PROPERTIES
     TIMEOUT 300
+    SKIP_RETURN_CODE 77
     ENVIRONMENT "GRASPD_BIN=$<TARGET_FILE:graspd>;GRASPCTL_BIN=$<TARGET_FILE:graspctl>")
 endif()
 
