@@ -27,14 +27,12 @@
 #include "core/mesh/surface_normals.h"
 #include "core/segmentation/voxel_downsampler.h"
 #include "tests/core/antipodal/real_scenes.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 PointCloud Load(const std::string& relative) {
   const std::string path = (DataDir() / relative).string();

@@ -30,6 +30,7 @@
 #include "core/capture/virtual_views.h"
 #include "core/io/cloud_file.h"
 #include "core/pipelines/capture/capture_pipeline.h"
+#include "tests/support/test_data.h"
 #ifdef GRASPD_CAPTURE_BENCH_FOX
 #include <sys/resource.h>
 
@@ -41,10 +42,7 @@
 namespace graspd {
 namespace {
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 const std::vector<Eigen::Vector3f>& Points100k() {
   static const std::vector<Eigen::Vector3f> points = [] {

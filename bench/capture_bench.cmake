@@ -4,7 +4,7 @@
 if(TARGET graspd_core_capture)
   find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree filters)
   add_executable(capture_bench ${CMAKE_CURRENT_LIST_DIR}/capture_bench.cc)
-  target_compile_definitions(capture_bench PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
+  target_link_libraries(capture_bench PRIVATE graspd_test_support)
   target_include_directories(capture_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
   target_link_libraries(capture_bench PRIVATE graspd_core_pipeline_capture graspd_core_io ${PCL_LIBRARIES}
                         benchmark::benchmark)

@@ -21,6 +21,7 @@
 #include "core/mesh/triangle_mesh.h"
 #include "core/pipelines/demonstration/demonstration_analyzer.h"
 #include "tests/server/demonstration/marker_scene.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
@@ -29,10 +30,7 @@ constexpr int kFrames = 60;
 constexpr std::uint32_t kPointsPerPart = 10000;
 constexpr double kGraspRadius = 0.01, kContactRadius = 0.005;
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 SurfaceSamples SamplePart(const std::string& name) {
   const auto path = DataDir() / "meshes/airplane_assembly/mini_fixedwing_02" / (name + ".stl");

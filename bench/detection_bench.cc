@@ -12,14 +12,12 @@
 
 #include "core/detection/object_detector.h"
 #include "core/io/rgbd_image.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 std::string ReadAll(const std::filesystem::path& path) {
   std::string bytes;

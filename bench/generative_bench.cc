@@ -16,14 +16,15 @@
 #include "core/generative/cornell_sample.h"
 #include "core/generative/depth_grasp_planner.h"
 #include "core/generative/peak_search.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
 
-const std::string kData = std::string(GRASPD_SOURCE_DIR) + "/../shared/data";
+const std::string kData = ::graspd::testing::DataDir().string();
 const std::string kModelDir = kData + "/models/grconvnet3_cornell_rgbd_ch16";
 const std::string kCard =
-    std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml";
+    ::graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
 
 const CornellSample* Sample() {
   static const CornellSample* sample = [] {

@@ -24,6 +24,7 @@
 #include "core/io/cloud_file.h"
 #include "core/object_segmentation/parallel_segmentation.h"
 #include "tests/core/object_segmentation/primitive_clouds.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
@@ -35,10 +36,7 @@ using testing::NoisyPoints;
 const Eigen::Vector3d kX = Eigen::Vector3d::UnitX(), kY = Eigen::Vector3d::UnitY(),
                       kZ = Eigen::Vector3d::UnitZ();
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 // The GPD tutorial's spray can: a real 4,467-point object cloud.
 const PointCloud& Krylon() {

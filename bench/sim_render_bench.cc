@@ -17,14 +17,12 @@
 
 #include "core/mesh/triangle_mesh.h"
 #include "sim/render/depth_renderer.h"
+#include "tests/support/test_data.h"
 
 namespace graspd::sim {
 namespace {
 
-std::filesystem::path DataDir() {
-  if (const char* env = std::getenv("GRASP_DATA_DIR"); env && env[0]) return env;
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
-}
+using ::graspd::testing::DataDir;
 
 TriangleMesh LoadYcb(const std::string& name) {
   const std::filesystem::path path =

@@ -1,8 +1,11 @@
 include(GraspdTesting)
 
-add_library(graspd_test_support STATIC support/test_data.cc)
+# The source root reaches one generated file only (SourceDir()): as a PUBLIC -D it was in every
+# test's command line, an absolute path that missed ccache at a new clone path.
+configure_file(support/source_dir.cc.in ${CMAKE_CURRENT_BINARY_DIR}/support/source_dir.cc @ONLY)
+add_library(graspd_test_support STATIC support/test_data.cc
+            ${CMAKE_CURRENT_BINARY_DIR}/support/source_dir.cc)
 target_include_directories(graspd_test_support PUBLIC ${GRASPD_ROOT})
-target_compile_definitions(graspd_test_support PUBLIC GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
 target_link_libraries(graspd_test_support PUBLIC GTest::gtest)
 graspd_target_warnings(graspd_test_support)
 # Every test executable (graspd_test) reuses this target's precompiled header: gtest, gmock, Eigen and

@@ -6,7 +6,6 @@ graspd_test(client_graspctl_test
 
 graspd_test(client_eval_cornell_test SOURCES eval_cornell_test.cc
             DEPS graspd_graspctl nlohmann_json::nlohmann_json)
-target_compile_definitions(client_eval_cornell_test PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
 
 # Against a real in-process server: only once the server library exists.
 if(TARGET graspd_server_lib)

@@ -76,8 +76,7 @@ class BatchCommandTest : public ::testing::Test {
   server::testing::TestServer server_;
 };
 
-const std::string kCommittedManifest =
-    std::string(GRASPD_SOURCE_DIR) + "/deploy/batch/real_clouds.yaml";
+const std::string kCommittedManifest = graspd::testing::SourcePath("deploy/batch/real_clouds.yaml");
 
 TEST_F(BatchCommandTest, RealCloudsEveryResultThenRerunsSkipAndRedo) {
   GRASPD_REQUIRE_DATA(graspd::testing::DataPath("clouds/gpd/table_mug.pcd"));

@@ -115,7 +115,7 @@ TEST(BatchManifestTest, CommittedExampleNamesRealFiles) {
   const fs::path data = graspd::testing::DataDir();
   GRASPD_REQUIRE_DATA(data / "clouds");
   Result<std::string> text =
-      ReadFileToString(std::string(GRASPD_SOURCE_DIR) + "/deploy/batch/real_clouds.yaml");
+      ReadFileToString(graspd::testing::SourcePath("deploy/batch/real_clouds.yaml"));
   ASSERT_TRUE(text.ok());
   Result<std::vector<BatchScene>> scenes = ParseBatchManifest(*text, "/unused", data.string());
   ASSERT_TRUE(scenes.ok()) << scenes.error().ToString();

@@ -71,7 +71,7 @@ TEST(EvalCornellCommandTest, NetworkPlannerRunsThroughTheCommand) {
   GRASPD_REQUIRE_DATA(model / "model.onnx");
   GRASPD_REQUIRE_DATA(dir / "pcd0100cpos.txt");
   const std::string card =
-      std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml";
+      graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
   ParseOutcome o = Parse({"eval-cornell", dir.string(), "--model", model.string(), "--model-card",
                           card, "--max-samples", "2", "--json"});
   ASSERT_TRUE(o.args) << o.message;

@@ -17,13 +17,14 @@
 #include "client/graspctl/batch_shard.h"
 #include "server/config/config_loader.h"
 #include "server/config/server_config.h"
+#include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kK8sDir = fs::path(GRASPD_SOURCE_DIR) / "deploy" / "k8s";
+const fs::path kK8sDir = graspd::testing::SourceDir() / "deploy" / "k8s";
 
 int PortOf(const std::string& host_port) {
   const std::size_t colon = host_port.rfind(':');

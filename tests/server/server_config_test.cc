@@ -36,7 +36,8 @@ TEST(ServerConfigTest, DefaultsAreDocumentedValuesAndValid) {
 
 // The example documents the defaults: it must not drift from the struct.
 TEST(ServerConfigTest, ExampleFileParsesToTheDefaults) {
-  Result<ServerConfig> c = LoadServerConfigFile(GRASPD_SOURCE_DIR "/server/graspd.example.yaml");
+  Result<ServerConfig> c =
+      LoadServerConfigFile(graspd::testing::SourcePath("server/graspd.example.yaml"));
   ASSERT_TRUE(c.ok()) << c.error().ToString();
   ServerConfig loaded = *c;
   ServerConfig defaults;
@@ -52,7 +53,7 @@ TEST(ServerConfigTest, ExampleFileParsesToTheDefaults) {
 
 TEST(ServerConfigTest, ExampleFileMentionsEveryKey) {
   const std::string text =
-      graspd::testing::ReadFileBytes(GRASPD_SOURCE_DIR "/server/graspd.example.yaml");
+      graspd::testing::ReadFileBytes(graspd::testing::SourcePath("server/graspd.example.yaml"));
   ASSERT_FALSE(text.empty());
   for (const ConfigField& f : ConfigFields()) {
     std::string key = f.key;

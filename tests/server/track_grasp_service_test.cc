@@ -66,7 +66,7 @@ class TrackGraspServiceTest : public ::testing::Test {
     ServerConfig config = DetectorConfig();
     config.generative.model_dir = DataPath("models/grconvnet3_cornell_rgbd_ch16").string();
     config.generative.card_path =
-        std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml";
+        graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
     config.generative.threads = 2;
     server_ = std::make_unique<TestServer>(config);
   }

@@ -6,11 +6,13 @@
 
 namespace graspd::testing {
 
+std::string SourcePath(const std::string& relative) { return (SourceDir() / relative).string(); }
+
 std::filesystem::path DataDir() {
   if (const char* env = std::getenv("GRASP_DATA_DIR"); env != nullptr && env[0] != '\0') {
     return env;
   }
-  return std::filesystem::path(GRASPD_SOURCE_DIR) / ".." / "shared" / "data";
+  return SourceDir() / ".." / "shared" / "data";
 }
 
 std::filesystem::path DataPath(const std::string& relative) { return DataDir() / relative; }

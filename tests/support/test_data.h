@@ -10,7 +10,13 @@
 
 namespace graspd::testing {
 
-// $GRASP_DATA_DIR, else <repository root>/../shared/data.
+// The repository root this binary was built from (for committed files: configs, model cards).
+// A function, not a macro in every test's command line: an absolute path there made every test
+// compile miss the compiler cache at a new clone path (bench/RESULTS.md "Whole .ci/run").
+std::filesystem::path SourceDir();
+// SourceDir() / relative, as a string.
+std::string SourcePath(const std::string& relative);
+// $GRASP_DATA_DIR, else SourceDir()/../shared/data.
 std::filesystem::path DataDir();
 // DataDir() / relative.
 std::filesystem::path DataPath(const std::string& relative);

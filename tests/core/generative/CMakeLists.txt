@@ -6,10 +6,7 @@ graspd_test(core_generative_test
           analytic_depth_planner_test.cc generative_planner_test.cc
   DEPS graspd_core_generative opencv_core opencv_imgproc)
 target_include_directories(core_generative_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_compile_definitions(core_generative_test PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
 
 # The Cornell scores (about 10 s: 50 GR-ConvNet forward passes).
 graspd_test(core_generative_cornell_score_test SOURCES cornell_score_test.cc
             DEPS graspd_core_generative)
-target_compile_definitions(core_generative_cornell_score_test PRIVATE
-                           GRASPD_SOURCE_DIR="${GRASPD_ROOT}")

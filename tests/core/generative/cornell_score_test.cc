@@ -11,7 +11,7 @@ namespace graspd {
 namespace {
 
 std::string RepoModelCard() {
-  return std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml";
+  return graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
 }
 
 void Print(const CornellEvalReport& r) {

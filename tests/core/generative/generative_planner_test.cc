@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 const fs::path kModel = testing::DataPath("models/grconvnet3_cornell_rgbd_ch16/model.onnx");
 
 std::string CardText() {
-  std::ifstream f(std::string(GRASPD_SOURCE_DIR) +
-                  "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
+  std::ifstream f(
+      graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml"));
   std::ostringstream s;
   s << f.rdbuf();
   return s.str();
@@ -86,7 +86,7 @@ class LoadedPlannerTest : public ::testing::Test {
     if (!fs::exists(kModel) || !fs::exists(testing::DataPath("cornell/pcd0100cpos.txt"))) return;
     GenerativeModelSpec spec{
         kModel.parent_path().string(),
-        std::string(GRASPD_SOURCE_DIR) + "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml", 2};
+        graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml"), 2};
     auto p = LoadGenerativePlanner(spec);
     if (p.ok()) planner_ = std::move(*p).release();
     auto s = LoadCornellSample(testing::DataPath("cornell").string(), "pcd0100");

@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_data.h"
+
 namespace graspd {
 namespace {
 
 TEST(ModelCardTest, ReadsTheShippedCard) {
-  auto card = LoadModelCard(std::string(GRASPD_SOURCE_DIR) +
-                            "/models/grconvnet3_cornell_rgbd_ch16/model_card.yaml");
+  auto card = LoadModelCard(
+      graspd::testing::SourcePath("models/grconvnet3_cornell_rgbd_ch16/model_card.yaml"));
   ASSERT_TRUE(card.ok()) << card.error().ToString();
   EXPECT_EQ(card->name, "grconvnet3_cornell_rgbd_ch16");
   EXPECT_EQ(card->input_width_px, 224);

@@ -34,8 +34,7 @@ TEST(ClassMethodTable, BuiltInMapsEveryCocoClassOfTheDetectorExactlyOnce) {
 }
 
 TEST(ClassMethodTable, BuiltInIsTheRepositoryYaml) {
-  const std::string path =
-      std::string(GRASPD_SOURCE_DIR) + "/config/coco_segmentation_methods.yaml";
+  const std::string path = graspd::testing::SourcePath("config/coco_segmentation_methods.yaml");
   const Result<ClassMethodTable> file = ClassMethodTable::LoadFile(path);
   ASSERT_TRUE(file.ok()) << file.error().ToString();
   EXPECT_EQ(file->entries(), ClassMethodTable::BuiltIn().entries());

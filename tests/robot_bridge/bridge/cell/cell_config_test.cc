@@ -5,11 +5,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/support/test_data.h"
+
 namespace graspd::bridge {
 namespace {
 
 TEST(CellConfigTest, TheExampleCellFileParses) {
-  std::ifstream in(std::string(GRASPD_SOURCE_DIR) + "/robot_bridge/bridge/cell.example.yaml");
+  std::ifstream in(graspd::testing::SourcePath("robot_bridge/bridge/cell.example.yaml"));
   std::stringstream text;
   text << in.rdbuf();
   Result<CellConfig> cell = ParseCellConfig(text.str());
