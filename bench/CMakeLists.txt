@@ -1,9 +1,10 @@
 find_package(benchmark REQUIRED)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters segmentation sample_consensus)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io search kdtree filters segmentation sample_consensus
+                                 surface)
 
 add_executable(plan_bench plan_bench.cc)
 target_include_directories(plan_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(plan_bench PRIVATE GRASPD_SOURCE_DIR="${GRASPD_ROOT}")
+target_link_libraries(plan_bench PRIVATE graspd_test_support)
 target_link_libraries(plan_bench PRIVATE graspd_core_pipeline_tabletop graspd_core_io ${PCL_LIBRARIES}
                       benchmark::benchmark)
 graspd_target_warnings(plan_bench)
