@@ -44,6 +44,9 @@ MaybeError ValidateConfig(const AntipodalSamplerConfig& c) {
   if (!Finite(c.palm_depth_m) || c.palm_depth_m < 0) {
     return InvalidArgument("palm_depth_m", "must be finite and >= 0");
   }
+  if (!Finite(c.approach_distance_m) || c.approach_distance_m < 0) {
+    return InvalidArgument("approach_distance_m", "must be finite and >= 0");
+  }
   if (c.max_collision_points < 0) return InvalidArgument("max_collision_points", "must be >= 0");
   if (!Finite(c.dedupe_distance_m) || c.dedupe_distance_m < 0) {
     return InvalidArgument("dedupe_distance_m", "must be finite and >= 0");
@@ -149,6 +152,8 @@ Result<AntipodalResult> SampleAntipodalGrasps(const AntipodalRequest& request,
   const Gripper& g = request.gripper;
   params.gripper = g;
   params.palm_depth_m = config.palm_depth_m;
+  params.approach_distance_m = config.approach_distance_m;
+  params.widest_clear_opening = config.widest_clear_opening;
   params.num_orientations = config.num_orientations;
   // Evenly spaced up to the finger depth less a gap, so that the deepest
   // hand reaches as far as it can (a cylinder's widest chord lies a radius

@@ -78,10 +78,14 @@ struct AntipodalSamplerConfig {
   std::size_t max_grasps = 32;         // after ranking
   std::uint64_t seed = 7;
   // Refinements beyond the first sketch of this header:
-  double palm_depth_m = 0.02;       // palm box behind the fingers, along the approach
-  int max_collision_points = 0;     // points tolerated in finger and palm boxes (sensor noise)
-  double dedupe_distance_m = 0.01;  // grasps closer than this ...
-  double dedupe_angle_deg = 15.0;   // ... and within this rotation are duplicates
+  double palm_depth_m = 0.02;         // palm box behind the fingers, along the approach
+  double approach_distance_m = 0.0;   // fingers and palm must also be clear this far back (the
+                                      // path from a pre-grasp); 0 = the final pose only
+  bool widest_clear_opening = false;  // open the full stroke where clear (room for what one view
+                                      // hides of the width), else extent + opening margin
+  int max_collision_points = 0;       // points tolerated in finger and palm boxes (sensor noise)
+  double dedupe_distance_m = 0.01;    // grasps closer than this ...
+  double dedupe_angle_deg = 15.0;     // ... and within this rotation are duplicates
 };
 
 // INVALID_ARGUMENT naming the member ("num_samples", unprefixed) for a count

@@ -29,10 +29,11 @@ HandEvaluator::HandEvaluator(HandSearchParams params,
       obstacle_points_(obstacle_points),
       obstacle_tree_(obstacle_tree) {
   const Gripper& g = params_.gripper;
-  hand_ = {static_cast<float>(g.max_opening_m),     static_cast<float>(g.min_opening_m),
-           static_cast<float>(g.opening_margin_m),  static_cast<float>(g.finger_depth_m),
-           static_cast<float>(g.finger_width_m),    static_cast<float>(g.finger_thickness_m),
-           static_cast<float>(params_.palm_depth_m)};
+  hand_ = {
+      static_cast<float>(g.max_opening_m),      static_cast<float>(g.min_opening_m),
+      static_cast<float>(g.opening_margin_m),   static_cast<float>(g.finger_depth_m),
+      static_cast<float>(g.finger_width_m),     static_cast<float>(g.finger_thickness_m),
+      static_cast<float>(params_.palm_depth_m), static_cast<float>(params_.approach_distance_m)};
   gather_radius_ = GatherRadius(params_);
 }
 
@@ -46,8 +47,8 @@ float HandEvaluator::GatherRadius(const HandSearchParams& params) {
   // The centred fingers never reach past max_opening/2 + margin/2 + thickness.
   const double x = g.max_opening_m / 2 + g.opening_margin_m / 2 + g.finger_thickness_m;
   const double y = g.finger_width_m / 2;
-  const double z =
-      std::max(std::abs(d_max), std::abs(g.finger_depth_m + params.palm_depth_m - d_min));
+  const double z = std::max(std::abs(d_max), std::abs(g.finger_depth_m + params.palm_depth_m +
+                                                      params.approach_distance_m - d_min));
   return static_cast<float>(std::sqrt(x * x + y * y + z * z));
 }
 
@@ -117,41 +118,31 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
     ++counters->too_few;
     return;
   }
-  const float opening = x_max - x_min + h.opening_margin_m;
-  if (opening > h.max_opening_m || opening < h.min_opening_m) {
+  const float narrow = x_max - x_min + h.opening_margin_m;
+  if (narrow > h.max_opening_m || narrow < h.min_opening_m) {
     ++counters->too_wide;
     return;
   }
   const float x_centre = (x_min + x_max) / 2;
   const Eigen::Vector3f origin = sample + depth * axes.z + x_centre * axes.x;
-
-  if (params_.plane_normal) {
-    const float finger_x = opening / 2 + h.finger_thickness_m / 2;
-    const Eigen::Vector3f finger_half(h.finger_thickness_m / 2, h.finger_width_m / 2,
-                                      h.finger_depth_m / 2);
-    const Eigen::Vector3f palm_half(opening / 2 + h.finger_thickness_m, h.finger_width_m / 2,
-                                    h.palm_depth_m / 2);
-    if (!BoxAboveSupport(origin, axes, {-finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
-        !BoxAboveSupport(origin, axes, {finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
-        !BoxAboveSupport(origin, axes, {0, 0, -h.finger_depth_m - h.palm_depth_m / 2}, palm_half)) {
-      ++counters->support;
-      return;
-    }
+  // The widest clear opening when asked for (what one view hides of the object's width needs
+  // the room), else the narrowest.
+  float opening = narrow;
+  HandRejection rejection = HandRejection::kNone;
+  if (params_.widest_clear_opening && h.max_opening_m > narrow &&
+      CheckClear(origin, axes, depth, x_centre, h.max_opening_m, x_min, x_max) ==
+          HandRejection::kNone) {
+    opening = h.max_opening_m;
+  } else {
+    rejection = CheckClear(origin, axes, depth, x_centre, narrow, x_min, x_max);
   }
-
-  // Fingers and palm clear of everything; nothing but held object points
-  // between the fingers.
-  const float outer = opening / 2 + h.finger_thickness_m;
-  int hits = 0;
-  for (const SlabPoint& p : slab_) {
-    const float z = p.w - depth;
-    if (z > 0 || z < -h.finger_depth_m - h.palm_depth_m) continue;
-    if (std::abs(p.x - x_centre) > outer) continue;
-    if (z >= -h.finger_depth_m && p.is_object && p.x >= x_min && p.x <= x_max) continue;
-    if (++hits > params_.max_collision_points) {
-      ++counters->collision;
-      return;
-    }
+  if (rejection == HandRejection::kSupport) {
+    ++counters->support;
+    return;
+  }
+  if (rejection == HandRejection::kCollision) {
+    ++counters->collision;
+    return;
   }
 
   // The contacts' normal signs are not trusted (at a silhouette the sensor
@@ -200,6 +191,38 @@ void HandEvaluator::EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes
   candidate.opening_m = opening;
   candidate.score = std::clamp(score, 0.0f, 1.0f);
   out->push_back(candidate);
+}
+
+HandEvaluator::HandRejection HandEvaluator::CheckClear(const Eigen::Vector3f& origin,
+                                                       const Axes& axes, float depth,
+                                                       float x_centre, float opening, float x_min,
+                                                       float x_max) const {
+  const Hand& h = hand_;
+  if (params_.plane_normal) {
+    const float finger_x = opening / 2 + h.finger_thickness_m / 2;
+    const Eigen::Vector3f finger_half(h.finger_thickness_m / 2, h.finger_width_m / 2,
+                                      h.finger_depth_m / 2);
+    const Eigen::Vector3f palm_half(opening / 2 + h.finger_thickness_m, h.finger_width_m / 2,
+                                    h.palm_depth_m / 2);
+    if (!BoxAboveSupport(origin, axes, {-finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
+        !BoxAboveSupport(origin, axes, {finger_x, 0, -h.finger_depth_m / 2}, finger_half) ||
+        !BoxAboveSupport(origin, axes, {0, 0, -h.finger_depth_m - h.palm_depth_m / 2}, palm_half)) {
+      return HandRejection::kSupport;
+    }
+  }
+  // Fingers and palm clear of everything (swept back along the approach); nothing but held
+  // object points between the fingers.
+  const float outer = opening / 2 + h.finger_thickness_m;
+  const float back = -h.finger_depth_m - h.palm_depth_m - h.approach_distance_m;
+  int hits = 0;
+  for (const SlabPoint& p : slab_) {
+    const float z = p.w - depth;
+    if (z > 0 || z < back) continue;
+    if (std::abs(p.x - x_centre) > outer) continue;
+    if (z >= -h.finger_depth_m && p.is_object && p.x >= x_min && p.x <= x_max) continue;
+    if (++hits > params_.max_collision_points) return HandRejection::kCollision;
+  }
+  return HandRejection::kNone;
 }
 
 bool HandEvaluator::BoxAboveSupport(const Eigen::Vector3f& origin, const Axes& axes,

@@ -11,10 +11,12 @@
 //             fingers.
 // The fingers close on the object points found between fully opened fingers
 // (centred on the sample): the opening is their extent along x plus the
-// margin, and the hand is shifted along x to centre them (xc). A hand is kept
+// margin (or, with `widest_clear_opening`, the full stroke when that hand is clear), and the
+// hand is shifted along x to centre them (xc). A hand is kept
 // when those points are at least `min_points`, the opening fits the stroke,
 // every box is `clearance_m` above the support plane, no more than
-// `max_collision_points` scene or object points lie in the fingers and palm or
+// `max_collision_points` scene or object points lie in the fingers and palm (swept
+// back along the approach by `approach_distance_m`: the path from the pre-grasp) or
 // scene points between the fingers, and at each jaw at least half the contact
 // points (within `contact_band_m` of the extreme along x) have normals within
 // the friction cone of the closing axis. Units: metres; every point and
@@ -35,10 +37,12 @@
 namespace graspd {
 
 struct HandSearchParams {
-  Gripper gripper;              // fingers, stroke and opening margin (validated by the caller)
-  double palm_depth_m = 0.0;    // the sampler's palm box behind the fingers, along the approach
-  int num_orientations = 8;     // over [0, pi)
-  std::vector<float> depths_m;  // fingertip offsets past the sample along the approach
+  Gripper gripper;            // fingers, stroke and opening margin (validated by the caller)
+  double palm_depth_m = 0.0;  // the sampler's palm box behind the fingers, along the approach
+  double approach_distance_m = 0.0;   // the path from the pre-grasp: fingers and palm swept back
+  bool widest_clear_opening = false;  // open the full stroke when that is clear, else the narrowest
+  int num_orientations = 8;           // over [0, pi)
+  std::vector<float> depths_m;        // fingertip offsets past the sample along the approach
   int min_points = 10;
   int max_collision_points = 0;
   float cos_friction_cone = 0.9f;
@@ -98,10 +102,17 @@ class HandEvaluator {
   struct Hand {
     float max_opening_m, min_opening_m, opening_margin_m;
     float finger_depth_m, finger_width_m, finger_thickness_m, palm_depth_m;
+    float approach_distance_m;
   };
+
+  enum class HandRejection { kNone, kSupport, kCollision };
 
   void EvaluateHand(const Eigen::Vector3f& sample, const Axes& axes, float depth,
                     std::vector<HandCandidate>* out, HandCounters* counters);
+  // The hand at `origin` with `opening` (centred at x_centre): above the support, and clear of
+  // every point but the held ones (x in [x_min, x_max]) between the fingers.
+  HandRejection CheckClear(const Eigen::Vector3f& origin, const Axes& axes, float depth,
+                           float x_centre, float opening, float x_min, float x_max) const;
   bool BoxAboveSupport(const Eigen::Vector3f& origin, const Axes& axes,
                        const Eigen::Vector3f& centre_G, const Eigen::Vector3f& half_G) const;
   float ApproachScore(const Eigen::Vector3f& origin, const Eigen::Vector3f& approach) const;

@@ -59,7 +59,7 @@ MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out)
   switch (planner) {
     case v1::PLANNER_UNSPECIFIED:
     case v1::PLANNER_AUTO:
-      out.route = by_class ? PlanRoute::kDetection : PlanRoute::kBox;
+      out.route = by_class ? PlanRoute::kDetection : PlanRoute::kAutoCloud;
       break;
     case v1::PLANNER_BOX:
       if (by_class) {
@@ -90,6 +90,7 @@ MaybeError ResolveRoute(const v1::PlanGraspsRequest& request, PlanSettings& out)
                    v1::Planner_Name(planner) + " is not available in this build"};
   }
   out.planner = out.route == PlanRoute::kBox          ? v1::PLANNER_BOX
+                : out.route == PlanRoute::kAutoCloud  ? v1::PLANNER_AUTO
                 : out.route == PlanRoute::kGenerative ? v1::PLANNER_GENERATIVE
                                                       : v1::PLANNER_ANTIPODAL;
   return std::nullopt;

@@ -22,10 +22,11 @@
 namespace graspd::server {
 
 // The pipeline a PlanGrasps request runs: kBox (A) on any scene; kAntipodalCloud:
-// A's segmentation with antipodal grasps per object; kDetection (B): an RGB-D
+// A's segmentation with antipodal grasps per object; kAutoCloud: the same on each object's
+// surface completed where the view cannot see it (PlanTabletopAuto); kDetection (B): an RGB-D
 // frame with a class target; kGenerative (C): a depth planner on an RGB-D frame; kMultiView:
 // pipeline D's multi-view planner on a cloud fused from several views (PLANNER_MULTI_VIEW).
-enum class PlanRoute { kBox, kAntipodalCloud, kDetection, kGenerative, kMultiView };
+enum class PlanRoute { kBox, kAntipodalCloud, kAutoCloud, kDetection, kGenerative, kMultiView };
 
 struct PlanSettings {
   v1::Planner planner = v1::PLANNER_BOX;  // reported in the response

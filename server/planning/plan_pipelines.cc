@@ -182,6 +182,9 @@ Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
     Result<PlanResult> plan =
         settings.route == PlanRoute::kBox
             ? TabletopPlanner(settings.planner_config).Plan(**cloud, settings.request, stop)
+        : settings.route == PlanRoute::kAutoCloud
+            ? PlanTabletopAuto(**cloud, settings.request, settings.planner_config,
+                               service.config.antipodal, {}, stop)
             : PlanTabletopAntipodal(**cloud, settings.request, settings.planner_config,
                                     service.config.antipodal, stop);
     if (!plan.ok()) return plan.error();

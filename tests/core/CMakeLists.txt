@@ -1,6 +1,7 @@
 add_subdirectory(common)
 add_subdirectory(io)
 add_subdirectory(segmentation)
+add_subdirectory(completion)
 add_subdirectory(grasp)
 add_subdirectory(planning)
 add_subdirectory(scene)

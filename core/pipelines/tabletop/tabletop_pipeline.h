@@ -17,6 +17,7 @@
 #include "core/common/result.h"
 #include "core/common/stage_timing.h"
 #include "core/common/stop_token.h"
+#include "core/completion/support_extrusion.h"
 #include "core/grasp/grasp.h"
 #include "core/grasp/gripper.h"
 #include "core/grasp/plan_result.h"
@@ -75,6 +76,27 @@ Result<PlanResult> PlanTabletopAntipodal(const PointCloud& cloud, const Tabletop
                                          const TabletopPlannerConfig& config,
                                          const AntipodalSamplerConfig& antipodal,
                                          const StopToken& stop = {});
+
+struct TabletopAutoConfig {
+  SupportExtrusionConfig completion;  // each object's hidden surface
+  // The hand's path from its pre-grasp, checked clear of every object's observed and hypothesised
+  // surface: graspd-sim-bench's pre-grasp standoff (robot_bridge's default is 0.08 m).
+  double approach_distance_m = 0.05;
+  // Open the full stroke where that hand is clear: a single view underestimates how wide an
+  // object is on its hidden side (a lying can's far silhouette is above its equator).
+  bool widest_clear_opening = true;
+};
+
+// Pipeline A's `auto`: as PlanTabletopAntipodal, but every object's observed points are completed
+// first with the surface one view cannot see, extruded to the support plane and carved by what the
+// view saw as empty (core/completion/support_extrusion.h): the antipodal test then finds the faces
+// opposite the visible ones, and the hidden parts of the neighbours are obstacles, not free space.
+// Without a support plane it is PlanTabletopAntipodal with the approach path checked.
+Result<PlanResult> PlanTabletopAuto(const PointCloud& cloud, const TabletopRequest& request,
+                                    const TabletopPlannerConfig& config,
+                                    const AntipodalSamplerConfig& antipodal,
+                                    const TabletopAutoConfig& auto_config = {},
+                                    const StopToken& stop = {});
 
 // INVALID_ARGUMENT naming the member for a config no planner can run with.
 MaybeError ValidateTabletopConfig(const TabletopPlannerConfig& config);
