@@ -102,22 +102,56 @@ void BM_GraspdPlan(benchmark::State& state, const Scene* scene) {
   state.counters["grasps"] = static_cast<double>(grasps);
 }
 
+using PclCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+// The finite points in the workspace as PCL points, then PCL's voxel grid: the same O(N) pass
+// graspd does in its "crop" stage, then its "downsample".
+PclCloud::Ptr PclCropAndVoxelize(const PointCloud& cloud, const AxisAlignedBox& ws, float leaf_m) {
+  auto in = pcl::make_shared<PclCloud>();
+  in->reserve(cloud.size());
+  for (const auto& p : cloud.points) {
+    if (IsFinite(p) && ws.Contains(p)) in->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  auto voxels = pcl::make_shared<PclCloud>();
+  pcl::VoxelGrid<pcl::PointXYZ> vg;
+  vg.setInputCloud(in);
+  vg.setLeafSize(leaf_m, leaf_m, leaf_m);
+  vg.filter(*voxels);
+  return voxels;
+}
+
+// pcl::EuclideanClusterExtraction over a kd-tree.
+std::vector<pcl::PointIndices> PclClusters(const PclCloud::Ptr& points, double tolerance_m,
+                                           int min_points, int max_points) {
+  auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  tree->setInputCloud(points);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+  ec.setClusterTolerance(tolerance_m);
+  ec.setMinClusterSize(min_points);
+  ec.setMaxClusterSize(max_points);
+  ec.setSearchMethod(tree);
+  ec.setInputCloud(points);
+  ec.extract(clusters);
+  return clusters;
+}
+
+// Mean, covariance and eigen decomposition of one cluster (what a box fit costs); the centroid.
+Eigen::Vector4f PclPca(const PclCloud& points, const pcl::PointIndices& cluster) {
+  Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+  pcl::computeMeanAndCovarianceMatrix(points, cluster, cov, centroid);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
+  benchmark::DoNotOptimize(eig.eigenvectors());
+  return centroid;
+}
+
 void BM_PclTextbook(benchmark::State& state, const Scene* scene) {
   const PointCloud& cloud = Load(*scene);
   const AxisAlignedBox ws = Workspace(*scene);
   std::size_t objects = 0;
   for (auto _ : state) {
-    // Conversion and crop are the same O(N) pass graspd does in its "crop" stage.
-    auto in = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    in->reserve(cloud.size());
-    for (const auto& p : cloud.points) {
-      if (IsFinite(p) && ws.Contains(p)) in->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-    }
-    auto voxels = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    pcl::VoxelGrid<pcl::PointXYZ> vg;
-    vg.setInputCloud(in);
-    vg.setLeafSize(0.005f, 0.005f, 0.005f);
-    vg.filter(*voxels);
+    const PclCloud::Ptr voxels = PclCropAndVoxelize(cloud, ws, 0.005f);
 
     pcl::SACSegmentation<pcl::PointXYZ> seg;
     seg.setOptimizeCoefficients(true);
@@ -137,24 +171,8 @@ void BM_PclTextbook(benchmark::State& state, const Scene* scene) {
     extract.setNegative(true);
     extract.filter(*rest);
 
-    auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-    tree->setInputCloud(rest);
-    std::vector<pcl::PointIndices> clusters;
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(0.02);
-    ec.setMinClusterSize(40);
-    ec.setMaxClusterSize(200000);
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(rest);
-    ec.extract(clusters);
-
-    for (const auto& c : clusters) {
-      Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
-      Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
-      pcl::computeMeanAndCovarianceMatrix(*rest, c, cov, centroid);
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
-      benchmark::DoNotOptimize(eig.eigenvectors());
-    }
+    const std::vector<pcl::PointIndices> clusters = PclClusters(rest, 0.02, 40, 200000);
+    for (const auto& c : clusters) benchmark::DoNotOptimize(PclPca(*rest, c));
     objects = clusters.size();
   }
   state.counters["clusters"] = static_cast<double>(objects);
@@ -164,18 +182,8 @@ void BM_PclTextbook(benchmark::State& state, const Scene* scene) {
 // of the objects it keeps, in the order found.
 std::vector<Eigen::Vector3d> PclLikeForLike(const PointCloud& cloud, const AxisAlignedBox& ws,
                                             const TabletopPlannerConfig& config) {
-  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-  auto in = pcl::make_shared<Cloud>();
-  in->reserve(cloud.size());
-  for (const auto& p : cloud.points) {
-    if (IsFinite(p) && ws.Contains(p)) in->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  }
-  auto voxels = pcl::make_shared<Cloud>();
-  pcl::VoxelGrid<pcl::PointXYZ> vg;
-  vg.setInputCloud(in);
-  const auto leaf = static_cast<float>(config.voxel_size_m);
-  vg.setLeafSize(leaf, leaf, leaf);
-  vg.filter(*voxels);
+  using Cloud = PclCloud;
+  const Cloud::Ptr voxels = PclCropAndVoxelize(cloud, ws, static_cast<float>(config.voxel_size_m));
 
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setOptimizeCoefficients(true);
@@ -215,23 +223,10 @@ std::vector<Eigen::Vector3d> PclLikeForLike(const PointCloud& cloud, const AxisA
   }
   std::vector<Eigen::Vector3d> centroids;
   if (above->empty()) return centroids;
-  auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-  tree->setInputCloud(above);
-  std::vector<pcl::PointIndices> clusters;
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(config.cluster_tolerance_m);
-  ec.setMinClusterSize(config.min_cluster_points);
-  ec.setMaxClusterSize(config.max_cluster_points);
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(above);
-  ec.extract(clusters);
-
+  const std::vector<pcl::PointIndices> clusters = PclClusters(
+      above, config.cluster_tolerance_m, config.min_cluster_points, config.max_cluster_points);
   for (const auto& c : clusters) {
-    Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
-    Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
-    pcl::computeMeanAndCovarianceMatrix(*above, c, cov, centroid);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
-    benchmark::DoNotOptimize(eig.eigenvectors());
+    const Eigen::Vector4f centroid = PclPca(*above, c);
     double top = 0;
     for (int i : c.indices) {
       const auto& p = (*above)[static_cast<std::size_t>(i)];
