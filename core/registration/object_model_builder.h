@@ -8,13 +8,28 @@
 // Measures of an alignment (all at max_correspondence_m, after ICP): overlap,
 // the fraction of view points with a model point within that distance;
 // fitness, the RMS distance of those points; agreement, of the view points
-// with a model point within 3x that distance, the fraction within it. Surfaces
-// that coincide agree whatever the overlap (0.80-0.92 for the slambook2
-// room views at 1 cm voxels, 3 cm pairing); different content that merely
-// passes near the model (another room's walls and floor slid onto these)
-// agrees far less (0.66 for the TUM office there). The view
-// "matches" when overlap >= min_overlap, fitness <= max_fitness_m and
+// with a model point within 3x that distance, the fraction within it. The
+// view "matches" when overlap >= min_overlap, fitness <= max_fitness_m and
 // agreement >= min_agreement.
+// What the agreement tells apart, measured (object_model_agreement_test,
+// bench/RESULTS.md, pipeline B): views of the same content that share
+// min_overlap agree 0.78-1.0 (96 rendered tabletop views from a moving
+// camera at these defaults 0.79-1.0, 5% quantile 0.96; 8 slambook2 room
+// view pairs at 1 cm voxels, 3 cm pairing 0.78-0.93); views sharing less
+// agree anywhere in 0.03-0.80 (12 slambook2 pairs: the view's part beyond
+// the model's edge lies near it, not on it). Other rooms slid onto a room agree 0-0.70
+// where their fit is within the correction limits, so min_agreement sits in
+// that gap (its middle is 0.74). At the tabletop there is no gap: another
+// object where the model was agrees anywhere in 0-1 (median 0.76 over 552
+// swaps), as a smaller object's visible surface slid onto part of a larger
+// model lies on it. There the correction limits reject half the swaps (and
+// restart_after_rejections then restarts), and 9 of the 552 were merged.
+// Free space would separate them (the model points the new camera sees
+// past, which needs the view's camera pose and depth frame, not in this
+// API). Measured in that test: the camera sees past at most 12% of the
+// model's points that fall in its frame for same content at the tabletop
+// (30% in the rooms, whose poses are approximate; other rooms 38% or more),
+// and a limit there would have caught 8 of the 9 merged swaps.
 //
 // Each view gets one of three verdicts:
 //  - accepted (merged, corrected by ICP): it matches after ICP from the
