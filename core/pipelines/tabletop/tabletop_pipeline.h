@@ -91,7 +91,10 @@ struct TabletopAutoConfig {
 // first with the surface one view cannot see, extruded to the support plane and carved by what the
 // view saw as empty (core/completion/support_extrusion.h): the antipodal test then finds the faces
 // opposite the visible ones, and the hidden parts of the neighbours are obstacles, not free space.
-// Without a support plane it is PlanTabletopAntipodal with the approach path checked.
+// The carving takes the cloud as one view from request.sensor_origin_F; on a cloud fused from
+// several views it can only drop hypotheses (points seen from elsewhere read as seen-through), so
+// the answer tends to PlanTabletopAntipodal's. Without a support plane it is PlanTabletopAntipodal
+// with the approach path checked.
 Result<PlanResult> PlanTabletopAuto(const PointCloud& cloud, const TabletopRequest& request,
                                     const TabletopPlannerConfig& config,
                                     const AntipodalSamplerConfig& antipodal,
