@@ -60,3 +60,22 @@ for label in ["box", "antipodal", "auto", "generative_analytic", "generative_grc
               f"{s['no_grasp']} | {failures} | {s['plan_ms_p50']:.1f} | {s['render_ms_p50']:.1f} | "
               f"{s['physics_s_per_attempt_p50']:.2f} | {s['wall_s']:.0f} |")
 PY
+# Per object: successes / attempts (attempts with a grasp; no-grasp rounds name no object).
+python3 - "$OUT" <<'PY'
+import collections, json, pathlib, sys
+out = pathlib.Path(sys.argv[1])
+print()
+print("| planner | scene | per object: successes / attempts |")
+print("|---|---|---|")
+for label in ["box", "antipodal", "auto", "generative_analytic", "generative_grconvnet"]:
+    for scene in ["single", "pile", "packed"]:
+        path = out / f"{label}.{scene}" / "attempts.jsonl"
+        if not path.exists(): continue
+        counts = collections.defaultdict(collections.Counter)
+        for line in open(path):
+            a = json.loads(line)
+            if a["outcome"] != "no_grasp": counts[a["object"]][a["outcome"]] += 1
+        row = ", ".join(f"{name.removeprefix('Ycb')} {c['success']}/{sum(c.values())}"
+                        for name, c in sorted(counts.items()))
+        print(f"| {label} | {scene} | {row} |")
+PY
