@@ -44,8 +44,12 @@ float HandEvaluator::GatherRadius(const HandSearchParams& params) {
     d_min = *std::min_element(params.depths_m.begin(), params.depths_m.end());
     d_max = *std::max_element(params.depths_m.begin(), params.depths_m.end());
   }
-  // The centred fingers never reach past max_opening/2 + margin/2 + thickness.
-  const double x = g.max_opening_m / 2 + g.opening_margin_m / 2 + g.finger_thickness_m;
+  // The centred fingers never reach past max_opening/2 + margin/2 + thickness; opened to the full
+  // stroke around held points up to max_opening/2 away, the far one reaches max_opening +
+  // thickness.
+  const double x = params.widest_clear_opening
+                       ? g.max_opening_m + g.finger_thickness_m
+                       : g.max_opening_m / 2 + g.opening_margin_m / 2 + g.finger_thickness_m;
   const double y = g.finger_width_m / 2;
   const double z = std::max(std::abs(d_max), std::abs(g.finger_depth_m + params.palm_depth_m +
                                                       params.approach_distance_m - d_min));
