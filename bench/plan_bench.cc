@@ -33,6 +33,7 @@
 
 #include "core/io/cloud_file.h"
 #include "core/pipelines/tabletop/tabletop_pipeline.h"
+#include "tests/support/pcl_oracle.h"
 #include "tests/support/test_data.h"
 
 namespace graspd {
@@ -112,28 +113,7 @@ PclCloud::Ptr PclCropAndVoxelize(const PointCloud& cloud, const AxisAlignedBox& 
   for (const auto& p : cloud.points) {
     if (IsFinite(p) && ws.Contains(p)) in->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
-  auto voxels = pcl::make_shared<PclCloud>();
-  pcl::VoxelGrid<pcl::PointXYZ> vg;
-  vg.setInputCloud(in);
-  vg.setLeafSize(leaf_m, leaf_m, leaf_m);
-  vg.filter(*voxels);
-  return voxels;
-}
-
-// pcl::EuclideanClusterExtraction over a kd-tree.
-std::vector<pcl::PointIndices> PclClusters(const PclCloud::Ptr& points, double tolerance_m,
-                                           int min_points, int max_points) {
-  auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-  tree->setInputCloud(points);
-  std::vector<pcl::PointIndices> clusters;
-  pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-  ec.setClusterTolerance(tolerance_m);
-  ec.setMinClusterSize(min_points);
-  ec.setMaxClusterSize(max_points);
-  ec.setSearchMethod(tree);
-  ec.setInputCloud(points);
-  ec.extract(clusters);
-  return clusters;
+  return testing::PclVoxel(in, leaf_m);
 }
 
 // Mean, covariance and eigen decomposition of one cluster (what a box fit costs); the centroid.
@@ -171,7 +151,7 @@ void BM_PclTextbook(benchmark::State& state, const Scene* scene) {
     extract.setNegative(true);
     extract.filter(*rest);
 
-    const std::vector<pcl::PointIndices> clusters = PclClusters(rest, 0.02, 40, 200000);
+    const std::vector<pcl::PointIndices> clusters = testing::PclClusters(rest, 0.02, 40, 200000);
     for (const auto& c : clusters) benchmark::DoNotOptimize(PclPca(*rest, c));
     objects = clusters.size();
   }
@@ -223,7 +203,7 @@ std::vector<Eigen::Vector3d> PclLikeForLike(const PointCloud& cloud, const AxisA
   }
   std::vector<Eigen::Vector3d> centroids;
   if (above->empty()) return centroids;
-  const std::vector<pcl::PointIndices> clusters = PclClusters(
+  const std::vector<pcl::PointIndices> clusters = testing::PclClusters(
       above, config.cluster_tolerance_m, config.min_cluster_points, config.max_cluster_points);
   for (const auto& c : clusters) {
     const Eigen::Vector4f centroid = PclPca(*above, c);

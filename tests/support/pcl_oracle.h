@@ -64,14 +64,15 @@ inline PclPlane PclRansacPlane(const pcl::PointCloud<pcl::PointXYZ>::Ptr& in, do
 }
 
 inline std::vector<pcl::PointIndices> PclClusters(const pcl::PointCloud<pcl::PointXYZ>::Ptr& in,
-                                                  double tolerance, int min_size) {
+                                                  double tolerance, int min_size,
+                                                  int max_size = 1 << 30) {
   auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   tree->setInputCloud(in);
   std::vector<pcl::PointIndices> clusters;
   pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
   ec.setClusterTolerance(tolerance);
   ec.setMinClusterSize(min_size);
-  ec.setMaxClusterSize(1 << 30);
+  ec.setMaxClusterSize(max_size);
   ec.setSearchMethod(tree);
   ec.setInputCloud(in);
   ec.extract(clusters);
