@@ -43,10 +43,14 @@
 #include "core/registration/object_model_builder.h"
 #include "sim/objects/object_set.h"
 #include "sim/render/depth_renderer.h"
+#include "tests/core/registration/slambook_room.h"
 #include "tests/support/test_data.h"
 
 namespace graspd {
 namespace {
+
+using testing::RoomConfig;
+using testing::SlambookPoses;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
@@ -566,19 +570,6 @@ TEST(ObjectModelAgreementTest, DISABLED_RenderedTabletopAllPairs) {
 
 // ---- room scale: real frames
 
-std::vector<Pose> SlambookPoses() {
-  std::ifstream in(testing::DataPath("rgbd/slambook2_ch5/pose.txt"));
-  std::vector<Pose> poses;
-  double tx, ty, tz, qx, qy, qz, qw;
-  while (in >> tx >> ty >> tz >> qx >> qy >> qz >> qw) {
-    Pose X_WC = Pose::Identity();
-    X_WC.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-    X_WC.translation() = Eigen::Vector3d(tx, ty, tz);
-    poses.push_back(X_WC);
-  }
-  return poses;
-}
-
 // Depth in metres (CV_32F; 0 or non-finite = none) as a world-frame cloud:
 // every 2nd pixel closer than 3 m, back-projected with `k`, moved by X_WC (as
 // the slambook2 test builds its views).
@@ -629,22 +620,6 @@ cv::Mat NyuDepth(const cv::Mat& raw) {
     }
   }
   return depth_m;
-}
-
-// The slambook2 test's room-scale config (object_model_builder_rgbd_test.cc),
-// the agreement threshold left at the default.
-ObjectModelConfig RoomConfig() {
-  ObjectModelConfig c;
-  c.voxel_size_m = 0.01;
-  c.max_correspondence_m = 0.03;
-  c.max_fitness_m = 0.015;
-  c.max_rotation_deg = 10.0;
-  c.max_translation_m = 0.1;
-  c.min_overlap = 0.2;
-  c.restart_overlap = 0.05;
-  c.search_distance_m = 0.6;
-  c.icp_iterations = 20;
-  return c;
 }
 
 std::string Line(const std::string& what, const ModelUpdate& u) {

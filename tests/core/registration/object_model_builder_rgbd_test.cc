@@ -11,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/io/rgbd_image.h"
+#include "tests/core/registration/slambook_room.h"
 #include "tests/support/test_data.h"
 
 // ObjectModelBuilder on real RGB-D frames: the model grows, corrupted poses
@@ -19,6 +20,8 @@
 
 namespace graspd {
 namespace {
+
+using testing::SlambookPoses;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -33,19 +36,6 @@ PinholeIntrinsics SlambookIntrinsics() {
   k.cx_px = 325.5;
   k.cy_px = 253.5;
   return k;
-}
-
-std::vector<Pose> SlambookPoses() {
-  std::ifstream in(testing::DataPath("rgbd/slambook2_ch5/pose.txt"));
-  std::vector<Pose> poses;
-  double tx, ty, tz, qx, qy, qz, qw;
-  while (in >> tx >> ty >> tz >> qx >> qy >> qz >> qw) {
-    Pose X_WC = Pose::Identity();
-    X_WC.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-    X_WC.translation() = Eigen::Vector3d(tx, ty, tz);
-    poses.push_back(X_WC);
-  }
-  return poses;
 }
 
 // A 16-bit depth file as a world-frame cloud: every `step`-th pixel closer than
@@ -80,19 +70,10 @@ PointCloud SlambookView(int index, const Pose& X_WC) {
       SlambookIntrinsics(), 0.001, X_WC);
 }
 
-// Room scale: 1 cm voxels keep a view to about 20k points (ICP uses 2000 of them).
-ObjectModelConfig RoomConfig() {
-  ObjectModelConfig c;
-  c.voxel_size_m = 0.01;
-  c.max_correspondence_m = 0.03;
-  c.max_fitness_m = 0.015;
-  c.max_rotation_deg = 10.0;
-  c.max_translation_m = 0.1;
-  c.min_overlap = 0.2;
-  c.restart_overlap = 0.05;
+// The room config with the agreement threshold pinned where these tests were written (0.75).
+ObjectModelConfig SlambookConfig() {
+  ObjectModelConfig c = testing::RoomConfig();
   c.min_agreement = 0.75;
-  c.search_distance_m = 0.6;
-  c.icp_iterations = 20;
   return c;
 }
 
@@ -139,7 +120,7 @@ TEST(ObjectModelBuilderSlambookTest, GrowsRejectsCorruptedPosesRestartsOnSceneCh
   const std::vector<Pose> poses = SlambookPoses();
   ASSERT_EQ(poses.size(), 5u);
 
-  ObjectModelBuilder builder(RoomConfig());
+  ObjectModelBuilder builder(SlambookConfig());
   std::size_t model_points = 0;
   PointCloud last_view;
   for (int i = 0; i < 5; ++i) {
@@ -194,7 +175,7 @@ TEST(ObjectModelBuilderSlambookTest, ViewShiftedByMetresRestarts) {
   GRASPD_REQUIRE_DATA(depth);
   const std::vector<Pose> poses = SlambookPoses();
   ASSERT_EQ(poses.size(), 5u);
-  ObjectModelBuilder builder(RoomConfig());
+  ObjectModelBuilder builder(SlambookConfig());
   const PointCloud first = SlambookView(0, poses[0]);
   ASSERT_TRUE(builder.AddView(first).ok());
   const Result<ModelUpdate> moved =
