@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   graspd::Result<std::shared_ptr<const graspd::PointCloud>> scene =
-      graspd::server::DecodeScene(request, store);
+      graspd::server::DecodeScene(request, store, "fuzz");
   if (!scene.ok()) return 0;
   GRASPD_CHECK(*scene != nullptr && (*scene)->IsConsistent());
   (void)graspd::server::CheckWorkspaceFrame(*settings, (*scene)->frame_id);

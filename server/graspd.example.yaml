@@ -8,7 +8,8 @@
 # limits.max_objects -> default_max_grasps / default_max_objects,
 # detector.{weights,cfg,names} -> detector.{model_path,config_path,names_path},
 # segmentation.{table,threads} -> segmentation_table / segmentation_threads.
-listen_address: 0.0.0.0:50051   # port 0 picks a free port
+listen_address: 127.0.0.1:50051 # port 0 picks a free port; loopback by default: robot control on
+                                # a network address needs tls + auth (docs/security.md)
 worker_threads: 0               # planning threads; 0 = hardware concurrency
 queue_capacity: 16              # waiting planning requests; more get RESOURCE_EXHAUSTED
 max_message_bytes: 67108864     # 64 MiB, receive and send
@@ -20,6 +21,8 @@ scene_store:
   max_scenes: 64
   max_total_bytes: 1073741824   # 1 GiB over all uploaded scenes
   max_scene_bytes: 268435456    # 256 MiB per upload
+  max_bytes_per_client: 536870912  # 512 MiB over one client's scenes and uploads
+  ttl_s: 3600                   # a scene is dropped 1 h after its upload; 0 = kept until DeleteScene
 upload_chunk_max_bytes: 1048576 # 1 MiB per UploadScene chunk
 log_format: text                # text | json (one JSON object per line)
 log_level: info                 # trace, debug, info, warn, error, critical, off
@@ -30,6 +33,9 @@ limits:
   max_sessions: 32              # open streaming sessions, all clients together
   session_idle_timeout_ms: 60000
   max_in_flight_per_client: 16  # per token name, else per peer address
+  max_decoded_points: 16777216  # points a cloud file or upload may declare (checked before decoding)
+  max_decoded_pixels: 16777216  # width*height an image may declare (4096 x 4096)
+  max_decoded_bytes_in_flight: 1073741824  # 1 GiB decoded by all calls at once; more: RESOURCE_EXHAUSTED
 default_gripper:                # an OnRobot RG2; used for each gripper member a request leaves at 0
   name: parallel_jaw
   max_opening_m: 0.11
@@ -48,20 +54,25 @@ demonstration:                  # per AnalyzeDemonstration session (pipeline E)
   max_points_per_part: 1000000
   default_points_per_part: 10000
   max_pending_frames: 10000     # frames waiting for a later glove sample
+  max_pending_glove_samples: 100000  # glove samples kept for frames still to come
 capture:                        # per ReconstructCapture stream (pipeline D)
   max_frames: 300
   max_image_bytes: 33554432     # 32 MiB per JPEG/PNG
   max_total_bytes: 1073741824   # 1 GiB over all images of a capture
   max_cloud_bytes: 268435456    # 256 MiB per PLY cloud capture
+  max_total_bytes_all_captures: 1073741824  # 1 GiB declared by all open captures together
   default_knn_k: 10             # options left at 0 take these
   default_knn_epsilon_m: 0.005
   default_plane_distance_m: 0.005
   default_view_count: 9
   default_max_grasps_per_view: 4
 robot:                          # RobotService (attached bridges)
+  enabled: true                 # false = planning only: every robot call is FAILED_PRECONDITION
   heartbeat_period_ms: 200
   heartbeat_timeout_ms: 1000    # a silent bridge is detached; bridges hold when graspd is silent
   max_robots: 16
+  announce_timeout_ms: 5000     # an Attach stream that does not announce its cell is ended
+  emergency_stop_ack_timeout_ms: 1000  # EmergencyStop answers delivered=false without the bridge's ack
 planner:                        # pipeline A (TabletopPlannerConfig)
   voxel_size_m: 0.005
   plane_distance_m: 0.01
@@ -121,5 +132,7 @@ tls:                            # no cert_file = plaintext
   client_ca_file: ""            # set = mutual TLS
 auth:
   tokens_file: ""               # set = every call but health needs a token (see docs/security.md)
+insecure_robot_control: false   # true = robot control on a network address without tls + auth
+                                # (anyone who reaches the port moves the robots); logged each start
 metrics:
   listen_address: ""            # e.g. 0.0.0.0:9464 serves Prometheus /metrics

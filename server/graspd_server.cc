@@ -10,7 +10,9 @@
 #include "server/demonstration/demonstration_service.h"
 #include "server/metrics/server_metrics.h"
 #include "server/planning/grasp_planning_service.h"
+#include "server/robot/disabled_robot_service.h"
 #include "server/robot/robot_service.h"
+#include "server/security/listen_exposure.h"
 #include "server/security/server_credentials.h"
 
 namespace graspd::server {
@@ -22,21 +24,41 @@ GraspdServer::GraspdServer(ServerConfig config, std::shared_ptr<StructuredLogger
   pool_ = std::make_unique<PlanningWorkerPool>(EffectiveWorkerThreads(config_),
                                                static_cast<std::size_t>(config_.queue_capacity));
   scenes_ = std::make_unique<SceneStore>(config_.scene_store);
+  decode_budget_ = std::make_unique<ByteBudget>(config_.limits.max_decoded_bytes_in_flight,
+                                                "limits.max_decoded_bytes_in_flight");
+  capture_budget_ = std::make_unique<ByteBudget>(config_.capture.max_total_bytes_all_captures,
+                                                 "capture.max_total_bytes_all_captures");
   context_.reset(
       new ServiceContext{config_, *pool_, *scenes_, *logger_, std::move(hooks), {}, nullptr});
   admission_ = std::make_unique<CallAdmission>(config_.limits);
   context_->admission = admission_.get();
+  context_->decode_budget = decode_budget_.get();
+  context_->capture_budget = capture_budget_.get();
   service_ = std::make_unique<GraspPlanningServiceImpl>(*context_);
   demonstration_service_ =
       std::make_unique<DemonstrationServiceImpl>(*context_, config_.demonstration);
   capture_service_ = std::make_unique<CaptureServiceImpl>(*context_);
-  robot_service_ = std::make_unique<RobotServiceImpl>(*context_, config_.robot);
+  if (config_.robot.enabled) {
+    robot_service_ = std::make_unique<RobotServiceImpl>(*context_, config_.robot);
+  } else {
+    disabled_robot_service_ = std::make_unique<DisabledRobotService>();
+  }
 }
 
 GraspdServer::~GraspdServer() { Shutdown(); }
 
 Result<int> GraspdServer::Start() {
   GRASPD_CHECK_MSG(server_ == nullptr, "GraspdServer::Start called twice");
+  // Before anything binds or loads: a port the network reaches must not take
+  // tokens in plaintext nor move robots without credentials (listen_exposure.h).
+  if (MaybeError e = CheckListenExposure(config_)) return *e;
+  if (config_.robot.enabled && config_.insecure_robot_control) {
+    logger_->Log(LogSeverity::kWarn, "insecure_robot_control",
+                 {{"listen_address", config_.listen_address},
+                  {"in_effect", RobotControlIsInsecure(config_)},
+                  {"note", std::string("anyone who can reach this port can attach bridges, pick "
+                                       "and stop robots without TLS or a token")}});
+  }
   Result<std::shared_ptr<const PipelineModels>> models = PipelineModels::Load(config_);
   if (!models.ok()) return models.error();
   context_->models = std::move(models).value();
@@ -62,7 +84,11 @@ Result<int> GraspdServer::Start() {
   builder.RegisterService(service_.get());
   builder.RegisterService(demonstration_service_.get());
   builder.RegisterService(capture_service_.get());
-  builder.RegisterService(robot_service_.get());
+  if (robot_service_ != nullptr) {
+    builder.RegisterService(robot_service_.get());
+  } else {
+    builder.RegisterService(disabled_robot_service_.get());
+  }
   builder.SetMaxReceiveMessageSize(static_cast<int>(config_.max_message_bytes));
   builder.SetMaxSendMessageSize(static_cast<int>(config_.max_message_bytes));
   builder.AddChannelArgument(GRPC_ARG_KEEPALIVE_TIME_MS, config_.keepalive_time_ms);
@@ -77,12 +103,13 @@ Result<int> GraspdServer::Start() {
   server_->GetHealthCheckService()->SetServingStatus(kPlanningServiceName, true);
   server_->GetHealthCheckService()->SetServingStatus(kDemonstrationServiceName, true);
   server_->GetHealthCheckService()->SetServingStatus(kCaptureServiceName, true);
-  server_->GetHealthCheckService()->SetServingStatus(kRobotServiceName, true);
+  server_->GetHealthCheckService()->SetServingStatus(kRobotServiceName, config_.robot.enabled);
   logger_->Log(LogSeverity::kInfo, "started",
                {{"listen_address", config_.listen_address},
                 {"port", std::int64_t{port_}},
                 {"worker_threads", std::int64_t{pool_->threads()}},
                 {"queue_capacity", std::int64_t{config_.queue_capacity}},
+                {"robot_control", config_.robot.enabled},
                 {"max_message_bytes", config_.max_message_bytes},
                 {"detector", context_->models->detector ? config_.detector.model_path : "none"},
                 {"depth_planner", context_->models->depth_planner().name()}});
@@ -117,7 +144,7 @@ void GraspdServer::Shutdown() {
                  {{"drain_timeout_ms", std::int64_t{config_.drain_timeout_ms}}});
     BeginShutdown();
     // Bridges' Attach streams never end on their own: close them so the drain can finish.
-    robot_service_->Shutdown();
+    if (robot_service_ != nullptr) robot_service_->Shutdown();
     server_->Shutdown(std::chrono::system_clock::now() +
                       std::chrono::milliseconds(config_.drain_timeout_ms));
   }

@@ -26,6 +26,7 @@ class GraspPlanningServiceImpl;
 class DemonstrationServiceImpl;
 class CaptureServiceImpl;
 class RobotServiceImpl;
+class DisabledRobotService;
 class ServerMetrics;
 struct ServiceSample;
 
@@ -60,6 +61,8 @@ class GraspdServer {
   const SceneStore& scenes() const { return *scenes_; }
   const ServiceCounters& counters() const { return context_->counters; }
   const CallAdmission& admission() const { return *admission_; }
+  const ByteBudget& decode_budget() const { return *decode_budget_; }
+  const ByteBudget& capture_budget() const { return *capture_budget_; }
 
  private:
   // What /metrics samples at each scrape.
@@ -69,13 +72,16 @@ class GraspdServer {
   std::shared_ptr<StructuredLogger> logger_;
   std::unique_ptr<PlanningWorkerPool> pool_;
   std::unique_ptr<SceneStore> scenes_;
+  std::unique_ptr<ByteBudget> decode_budget_;   // outlives every call's reservation
+  std::unique_ptr<ByteBudget> capture_budget_;  // same
   std::unique_ptr<ServiceContext> context_;
   std::unique_ptr<CallAdmission> admission_;  // outlives every call's ticket
   std::unique_ptr<ServerMetrics> metrics_;    // outlives server_ (its interceptor)
   std::unique_ptr<GraspPlanningServiceImpl> service_;
   std::unique_ptr<DemonstrationServiceImpl> demonstration_service_;
   std::unique_ptr<CaptureServiceImpl> capture_service_;
-  std::unique_ptr<RobotServiceImpl> robot_service_;
+  std::unique_ptr<RobotServiceImpl> robot_service_;               // null with robot.enabled: false
+  std::unique_ptr<DisabledRobotService> disabled_robot_service_;  // robot.enabled: false
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
   int metrics_port_ = 0;

@@ -5,6 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 graspd_library(graspd_core_io
   SOURCES
     cloud_file.cc
+    decode_limits.cc
     image_header.cc
     lzf.cc
     packed_cloud.cc

@@ -10,12 +10,12 @@
 namespace graspd {
 
 Result<PointCloud> ReadCloudFile(std::string_view bytes, CloudFileFormat format,
-                                 const std::string& field_prefix) {
+                                 const std::string& field_prefix, const DecodeLimits& limits) {
   switch (format) {
     case CloudFileFormat::kPcd:
-      return ReadPcd(bytes, field_prefix);
+      return ReadPcd(bytes, field_prefix, limits);
     case CloudFileFormat::kPly:
-      return ReadPly(bytes, field_prefix);
+      return ReadPly(bytes, field_prefix, limits);
   }
   return InvalidArgument(field_prefix, "unknown cloud file format");
 }

@@ -57,12 +57,20 @@ PointCloud AllocatePcdCloud(const PcdHeader& header, const PcdSelection& selecti
 
 }  // namespace io_internal
 
-Result<PointCloud> ReadPcd(std::string_view bytes, const std::string& field_prefix) {
+Result<PointCloud> ReadPcd(std::string_view bytes, const std::string& field_prefix,
+                           const DecodeLimits& limits) {
   using namespace io_internal;
   Result<PcdHeader> header = ParsePcdHeader(bytes, field_prefix);
   if (!header.ok()) return header.error();
   Result<PcdSelection> selection = SelectPcdFields(*header, field_prefix);
   if (!selection.ok()) return selection.error();
+  // The header's POINTS decides every allocation below: check it before any.
+  if (MaybeError e = CheckDeclaredPoints(header->points, limits, field_prefix)) return *e;
+  const std::uint64_t per_point =
+      12 + (selection->rgb >= 0 ? 3 : 0) + (selection->has_normals() ? 12 : 0) +
+      (header->encoding == PcdEncoding::kBinaryCompressed ? std::uint64_t{header->point_bytes}
+                                                          : 0);  // the decompressed copy
+  if (MaybeError e = AdmitDecode(std::uint64_t{header->points} * per_point, limits)) return *e;
   const std::string_view body = bytes.substr(header->data_offset);
   switch (header->encoding) {
     case PcdEncoding::kAscii:

@@ -140,10 +140,17 @@ Result<PointCloud> ReadBody(Source src, const PlyHeader& header, const std::stri
 
 }  // namespace
 
-Result<PointCloud> ReadPly(std::string_view bytes, const std::string& field_prefix) {
+Result<PointCloud> ReadPly(std::string_view bytes, const std::string& field_prefix,
+                           const DecodeLimits& limits) {
   using namespace io_internal;
   Result<PlyHeader> header = ParsePlyHeader(bytes, field_prefix);
   if (!header.ok()) return header.error();
+  for (const PlyElement& e : header->elements) {
+    if (e.name != "vertex") continue;
+    if (MaybeError error = CheckDeclaredPoints(e.count, limits, field_prefix)) return *error;
+    if (MaybeError error = AdmitDecode(e.count * kDecodedBytesPerPoint, limits)) return *error;
+    break;
+  }
   const std::string_view body = bytes.substr(header->data_offset);
   switch (header->format) {
     case PlyFormat::kAscii:

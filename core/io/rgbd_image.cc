@@ -94,9 +94,11 @@ Result<Pixels> Load(const ImageView& view, const std::string& p, std::uint32_t w
   return px;
 }
 
-MaybeError CheckIntrinsics(const PinholeIntrinsics& k, const std::string& p) {
+MaybeError CheckIntrinsics(const PinholeIntrinsics& k, const std::string& p,
+                           const DecodeLimits& limits) {
   if (k.width_px == 0) return InvalidArgument(p + ".width_px", "must be > 0");
   if (k.height_px == 0) return InvalidArgument(p + ".height_px", "must be > 0");
+  if (MaybeError e = CheckDeclaredPixels(k.width_px, k.height_px, limits, p)) return e;
   if (std::uint64_t{k.width_px} * k.height_px > kMaxPixels) {
     return InvalidArgument(p + ".width_px",
                            "width*height exceeds " + std::to_string(kMaxPixels) + " pixels");
@@ -113,10 +115,10 @@ MaybeError CheckIntrinsics(const PinholeIntrinsics& k, const std::string& p) {
 }  // namespace
 
 Result<RgbdImages> DecodeRgbd(const ImageView& depth, const ImageView* color,
-                              const PinholeIntrinsics& intrinsics,
-                              const std::string& field_prefix) {
+                              const PinholeIntrinsics& intrinsics, const std::string& field_prefix,
+                              const DecodeLimits& limits) {
   const std::string& p = field_prefix;
-  if (MaybeError e = CheckIntrinsics(intrinsics, p + ".intrinsics")) return *e;
+  if (MaybeError e = CheckIntrinsics(intrinsics, p + ".intrinsics", limits)) return *e;
   const std::uint32_t w = intrinsics.width_px, h = intrinsics.height_px;
   if (depth.encoding != ImageEncoding::kDepthU16 && depth.encoding != ImageEncoding::kDepthF32 &&
       depth.encoding != ImageEncoding::kPng) {
@@ -126,6 +128,10 @@ Result<RgbdImages> DecodeRgbd(const ImageView& depth, const ImageView* color,
   if (!float_depth && (!std::isfinite(depth.depth_scale_m) || depth.depth_scale_m <= 0)) {
     return InvalidArgument(p + ".depth.depth_scale_m", "must be finite and > 0");
   }
+  // Per pixel: a decoded PNG depth (2), metres (4), a decoded colour image and
+  // its RGB copy (3 + 3), and the point BackProjectRgbd makes of it.
+  const std::uint64_t per_pixel = 2 + 4 + (color != nullptr ? 6 : 0) + kDecodedBytesPerPoint;
+  if (MaybeError e = AdmitDecode(std::uint64_t{w} * h * per_pixel, limits)) return *e;
   Result<Pixels> d = Load(depth, p + ".depth", w, h, float_depth ? 4 : 2, cv::IMREAD_UNCHANGED);
   if (!d.ok()) return d.error();
   if (!d->decoded.empty() && d->decoded.type() != CV_16UC1) {
@@ -213,9 +219,9 @@ PointCloud BackProjectRgbd(const RgbdImages& images) {
 }
 
 Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
-                               const PinholeIntrinsics& intrinsics,
-                               const std::string& field_prefix) {
-  Result<RgbdImages> images = DecodeRgbd(depth, color, intrinsics, field_prefix);
+                               const PinholeIntrinsics& intrinsics, const std::string& field_prefix,
+                               const DecodeLimits& limits) {
+  Result<RgbdImages> images = DecodeRgbd(depth, color, intrinsics, field_prefix, limits);
   if (!images.ok()) return images.error();
   return BackProjectRgbd(*images);
 }

@@ -11,6 +11,7 @@
 
 #include "core/cloud/point_cloud.h"
 #include "core/common/result.h"
+#include "core/io/decode_limits.h"
 
 namespace graspd {
 
@@ -48,10 +49,14 @@ struct RgbdImages {
 };
 
 // Validates and decodes as RgbdToCloud does (same errors, same field names)
-// without back-projecting.
+// without back-projecting. `limits.max_pixels` bounds the intrinsics' (and so
+// every image's) width*height: RESOURCE_EXHAUSTED naming the limit, checked
+// before any decode; `limits.admit` hears the bytes the decoded images and
+// their back-projected cloud will hold.
 Result<RgbdImages> DecodeRgbd(const ImageView& depth, const ImageView* color,
                               const PinholeIntrinsics& intrinsics,
-                              const std::string& field_prefix = "rgbd");
+                              const std::string& field_prefix = "rgbd",
+                              const DecodeLimits& limits = DecodeLimits());
 
 // The organized camera-frame cloud of decoded images (colours when present).
 PointCloud BackProjectRgbd(const RgbdImages& images);
@@ -66,6 +71,7 @@ PointCloud BackProjectRgbd(const RgbdImages& images);
 // 2^26 pixels are refused, so a hostile header cannot force a huge allocation.
 Result<PointCloud> RgbdToCloud(const ImageView& depth, const ImageView* color,
                                const PinholeIntrinsics& intrinsics,
-                               const std::string& field_prefix = "rgbd");
+                               const std::string& field_prefix = "rgbd",
+                               const DecodeLimits& limits = DecodeLimits());
 
 }  // namespace graspd

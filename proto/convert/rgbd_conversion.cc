@@ -42,7 +42,8 @@ PinholeIntrinsics ToIntrinsics(const v1::CameraIntrinsics& k) {
   return PinholeIntrinsics{k.width_px(), k.height_px(), k.fx_px(), k.fy_px(), k.cx_px(), k.cy_px()};
 }
 
-Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& in, const std::string& field) {
+Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& in, const std::string& field,
+                                   const DecodeLimits& limits) {
   if (!in.has_depth() || in.depth().data().empty()) {
     return InvalidArgument(field + ".depth.data", "empty");
   }
@@ -56,7 +57,7 @@ Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& in, const std::string& f
   }
   const v1::CameraIntrinsics& k = in.intrinsics();
   const PinholeIntrinsics intrinsics = ToIntrinsics(k);
-  return DecodeRgbd(*depth, color ? &*color : nullptr, intrinsics, field);
+  return DecodeRgbd(*depth, color ? &*color : nullptr, intrinsics, field, limits);
 }
 
 }  // namespace graspd

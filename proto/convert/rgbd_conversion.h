@@ -18,7 +18,8 @@ Result<ImageView> ToImageView(const v1::Image& image, const std::string& field);
 PinholeIntrinsics ToIntrinsics(const v1::CameraIntrinsics& intrinsics);
 
 // The frame decoded (not back-projected). INVALID_ARGUMENT naming
-// `field`.depth.data / .color / .intrinsics... as DecodeRgbd.
-Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& frame, const std::string& field);
+// `field`.depth.data / .color / .intrinsics... as DecodeRgbd; `limits` as there.
+Result<RgbdImages> DecodeRgbdFrame(const v1::RgbdFrame& frame, const std::string& field,
+                                   const DecodeLimits& limits = DecodeLimits());
 
 }  // namespace graspd

@@ -11,7 +11,9 @@
 #include <utility>
 
 #include "server/config/server_config.h"
+#include "server/limits/byte_budget.h"
 #include "server/limits/call_admission.h"
+#include "server/limits/decode_admission.h"
 #include "server/logging/structured_logger.h"
 #include "server/models/pipeline_models.h"
 #include "server/pool/planning_worker_pool.h"
@@ -23,6 +25,9 @@ namespace graspd::server {
 struct ServiceHooks {
   // Runs on the worker, after the queue and before the first stage of a plan.
   std::function<void()> before_plan;
+  // Runs on a Pick's worker once its job is registered on the robot, just
+  // before the job is sent to the bridge (RobotRegistry::StartJob).
+  std::function<void()> before_job_send;
 };
 
 struct ServiceCounters {
@@ -44,11 +49,20 @@ struct ServiceContext {
   // limits.*: per-client in-flight calls, sessions, idle sessions. Null only in
   // tests that build a context by hand (everything is admitted).
   CallAdmission* admission = nullptr;
+  // limits.max_decoded_bytes_in_flight and capture.max_total_bytes_all_captures.
+  // Null only in tests that build a context by hand (no budget).
+  ByteBudget* decode_budget = nullptr;
+  ByteBudget* capture_budget = nullptr;
 
   // A ticket every call holds while it runs (RESOURCE_EXHAUSTED naming the limit).
   Result<AdmissionTicket> AdmitCall(const grpc::ServerContextBase& context) {
     if (admission == nullptr) return AdmissionTicket{};
     return admission->AdmitCall(context);
+  }
+  // The limits one decode runs under; `held` keeps its bytes of the in-flight
+  // budget until the call is done with the decoded data (decode_admission.h).
+  DecodeLimits DecodeLimitsFor(ByteReservation& held) const {
+    return ServiceDecodeLimits(config.limits, decode_budget, held);
   }
   // Same for a streaming session of `kind` (CallAdmission::AdmitSession).
   Result<AdmissionTicket> AdmitSession(const grpc::ServerContextBase& context,

@@ -11,6 +11,10 @@ MaybeError CaptureUpload::Consume(v1::ReconstructCaptureRequest& message) {
       Result<CaptureSettings> settings = ConvertCaptureHeader(message.header(), config_);
       if (!settings.ok()) return settings.error();
       settings_.emplace(std::move(settings).value());
+      if (MaybeError e = Hold(settings_->is_cloud() ? settings_->cloud_size_bytes : 0)) {
+        settings_.reset();
+        return e;
+      }
       if (settings_->is_cloud()) {
         cloud_bytes_.reserve(static_cast<std::size_t>(settings_->cloud_size_bytes));
       } else {
@@ -43,6 +47,7 @@ MaybeError CaptureUpload::ConsumeFrameHeader(v1::CaptureFrameHeader& frame) {
   Result<PendingCaptureFrame> pending =
       ConvertFrameHeader(frame, *settings_, frames_.size(), held_bytes_, config_.capture);
   if (!pending.ok()) return pending.error();
+  if (MaybeError e = Hold(pending->held_bytes())) return e;
   held_bytes_ += pending->held_bytes();
   frames_.push_back(std::move(pending).value());
   return std::nullopt;
@@ -102,10 +107,22 @@ MaybeError CaptureUpload::CheckComplete() const {
   return std::nullopt;
 }
 
+MaybeError CaptureUpload::Hold(std::uint64_t bytes) {
+  if (budget_ == nullptr || bytes == 0) return std::nullopt;
+  // Declared sizes are already bounded by the per-capture limits, far below 2^63.
+  const auto n = static_cast<std::int64_t>(bytes);
+  if (held_.bytes() > 0) return held_.Grow(n);
+  Result<ByteReservation> r = budget_->Reserve(n);
+  if (!r.ok()) return r.error();
+  held_ = std::move(r).value();
+  return std::nullopt;
+}
+
 void CaptureUpload::Clear() {
   frames_ = {};
   cloud_bytes_ = std::string();
   held_bytes_ = 0;
+  held_.reset();
 }
 
 }  // namespace graspd::server

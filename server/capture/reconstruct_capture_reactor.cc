@@ -19,7 +19,7 @@ ReconstructCaptureReactor::ReconstructCaptureReactor(ServiceContext& service,
       response_(response),
       log_(service.logger, "/graspd.v1.CaptureService/ReconstructCapture", RequestIdFor(*context),
            context->peer()),
-      upload_(service.config),
+      upload_(service.config, service.capture_budget),
       started_(std::chrono::steady_clock::now()) {
   context_->AddTrailingMetadata(kRequestIdKey, log_.request_id());
   Result<AdmissionTicket> ticket = service_.AdmitSession(
@@ -79,7 +79,9 @@ Result<CaptureInput> ReconstructCaptureReactor::DecodeInput(const StopToken& sto
   const CaptureSettings& settings = *upload_.settings();
   CaptureInput input = settings.input;
   if (settings.is_cloud()) {
-    Result<PointCloud> cloud = ReadPly(upload_.cloud_bytes(), "cloud");
+    ByteReservation decoded;  // of limits.max_decoded_bytes_in_flight, while parsing
+    Result<PointCloud> cloud =
+        ReadPly(upload_.cloud_bytes(), "cloud", service_.DecodeLimitsFor(decoded));
     upload_.Clear();
     if (!cloud.ok()) return cloud.error();
     if (settings.meters_per_unit != 1.0) {

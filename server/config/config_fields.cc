@@ -30,6 +30,11 @@ const std::vector<ConfigField>& ConfigFields() {
                           "bytes all uploaded scenes may hold together"),
       GRASPD_CONFIG_FIELD(scene_store.max_scene_bytes,
                           "largest declared size of one upload, bytes"),
+      GRASPD_CONFIG_FIELD(scene_store.max_bytes_per_client,
+                          "bytes one client's scenes and uploads may hold together"),
+      GRASPD_CONFIG_FIELD(scene_store.ttl_s,
+                          "an uploaded scene is dropped this long after its upload completed, s; "
+                          "0 = kept until DeleteScene"),
       GRASPD_CONFIG_FIELD(upload_chunk_max_bytes, "largest UploadScene chunk, bytes"),
       GRASPD_CONFIG_FIELD(log_format, "log lines as text or json"),
       GRASPD_CONFIG_FIELD(log_level, "trace, debug, info, warn, error, critical or off"),
@@ -60,6 +65,8 @@ const std::vector<ConfigField>& ConfigFields() {
           "model points per part when the set-up asks for neither count nor density"),
       GRASPD_CONFIG_FIELD(demonstration.max_pending_frames,
                           "frames that may wait for a later glove sample"),
+      GRASPD_CONFIG_FIELD(demonstration.max_pending_glove_samples,
+                          "glove samples buffered for frames still to come"),
       GRASPD_CONFIG_FIELD(capture.max_frames, "ReconstructCapture: frames per capture"),
       GRASPD_CONFIG_FIELD(capture.max_image_bytes,
                           "ReconstructCapture: largest encoded JPEG/PNG image, bytes"),
@@ -67,6 +74,8 @@ const std::vector<ConfigField>& ConfigFields() {
                           "ReconstructCapture: all images of one capture together, bytes"),
       GRASPD_CONFIG_FIELD(capture.max_cloud_bytes,
                           "ReconstructCapture: largest PLY of a cloud capture, bytes"),
+      GRASPD_CONFIG_FIELD(capture.max_total_bytes_all_captures,
+                          "ReconstructCapture: bytes all open captures may declare together"),
       GRASPD_CONFIG_FIELD(capture.default_knn_k,
                           "ReconstructCapture: outlier-test neighbours when options.knn_k is 0"),
       GRASPD_CONFIG_FIELD(capture.default_knn_epsilon_m,
@@ -78,11 +87,18 @@ const std::vector<ConfigField>& ConfigFields() {
                           "ReconstructCapture: virtual views (1 top-down + the rest at 45 deg)"),
       GRASPD_CONFIG_FIELD(capture.default_max_grasps_per_view,
                           "ReconstructCapture: grasps kept per virtual view"),
+      GRASPD_CONFIG_FIELD(robot.enabled,
+                          "RobotService on; false = planning only (robot calls are refused "
+                          "with FAILED_PRECONDITION)"),
       GRASPD_CONFIG_FIELD(robot.heartbeat_period_ms,
                           "RobotService: heartbeats to each attached bridge, ms"),
       GRASPD_CONFIG_FIELD(robot.heartbeat_timeout_ms,
                           "RobotService: a bridge silent this long is detached (and holds), ms"),
       GRASPD_CONFIG_FIELD(robot.max_robots, "RobotService: attached bridges"),
+      GRASPD_CONFIG_FIELD(robot.announce_timeout_ms,
+                          "RobotService: an Attach stream must announce its cell within this, ms"),
+      GRASPD_CONFIG_FIELD(robot.emergency_stop_ack_timeout_ms,
+                          "RobotService: EmergencyStop waits this long for the bridge's ack, ms"),
       GRASPD_CONFIG_FIELD(planner.voxel_size_m,
                           "voxel downsampling edge, m; 0 disables downsampling"),
       GRASPD_CONFIG_FIELD(planner.plane_distance_m, "RANSAC support-plane inlier threshold, m"),
@@ -168,6 +184,10 @@ const std::vector<ConfigField>& ConfigFields() {
       GRASPD_CONFIG_FIELD(auth.tokens_file,
                           "YAML file of client names, tokens and roles; set = every call but "
                           "health needs a token"),
+      GRASPD_CONFIG_FIELD(insecure_robot_control,
+                          "allow robot control on a non-loopback listen_address without TLS and "
+                          "tokens (anyone who reaches the port can move the robots); logged on "
+                          "every start"),
       GRASPD_CONFIG_FIELD(metrics.listen_address,
                           "host:port for Prometheus /metrics over HTTP; empty = none"),
       GRASPD_CONFIG_FIELD(limits.max_concurrent_streams, "open calls per HTTP/2 connection"),
@@ -179,6 +199,13 @@ const std::vector<ConfigField>& ConfigFields() {
       GRASPD_CONFIG_FIELD(limits.max_in_flight_per_client,
                           "calls one client (token name, else peer address) may have open at "
                           "once; more are refused with RESOURCE_EXHAUSTED"),
+      GRASPD_CONFIG_FIELD(limits.max_decoded_points,
+                          "points a cloud file (or upload) may declare; checked before decoding"),
+      GRASPD_CONFIG_FIELD(limits.max_decoded_pixels,
+                          "width*height an image may declare; checked before decoding"),
+      GRASPD_CONFIG_FIELD(limits.max_decoded_bytes_in_flight,
+                          "bytes decoded scenes and images of all calls may hold at once; a "
+                          "decode that does not fit is refused with RESOURCE_EXHAUSTED"),
   };
   return kFields;
 }

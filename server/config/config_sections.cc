@@ -74,6 +74,9 @@ MaybeError CheckTopLevel(const ServerConfig& c) {
 MaybeError CheckSceneStore(const ServerConfig& c) {
   if (auto e = AtLeast(c.scene_store.max_scenes, 0, "scene_store.max_scenes")) return e;
   if (auto e = AtLeast(c.scene_store.max_total_bytes, 0, "scene_store.max_total_bytes")) return e;
+  if (auto e = AtLeast(c.scene_store.max_bytes_per_client, 0, "scene_store.max_bytes_per_client"))
+    return e;
+  if (auto e = AtLeast(c.scene_store.ttl_s, 0, "scene_store.ttl_s")) return e;
   return AtLeast(c.scene_store.max_scene_bytes, 1, "scene_store.max_scene_bytes");
 }
 
@@ -82,7 +85,10 @@ MaybeError CheckLimits(const ServerConfig& c) {
   if (auto e = AtLeast(l.max_concurrent_streams, 1, "limits.max_concurrent_streams")) return e;
   if (auto e = AtLeast(l.max_sessions, 1, "limits.max_sessions")) return e;
   if (auto e = AtLeast(l.session_idle_timeout_ms, 100, "limits.session_idle_timeout_ms")) return e;
-  return AtLeast(l.max_in_flight_per_client, 1, "limits.max_in_flight_per_client");
+  if (auto e = AtLeast(l.max_in_flight_per_client, 1, "limits.max_in_flight_per_client")) return e;
+  if (auto e = AtLeast(l.max_decoded_points, 1, "limits.max_decoded_points")) return e;
+  if (auto e = AtLeast(l.max_decoded_pixels, 1, "limits.max_decoded_pixels")) return e;
+  return AtLeast(l.max_decoded_bytes_in_flight, 1, "limits.max_decoded_bytes_in_flight");
 }
 
 MaybeError CheckDetector(const ServerConfig& c) {

@@ -25,10 +25,14 @@ namespace graspd::server {
 
 enum class LogFormat { kText, kJson };
 
+// Uploaded scenes (server/scenes): each belongs to the client that uploaded it.
 struct SceneStoreLimits {
-  std::int64_t max_scenes = 64;                 // stored + uploading
-  std::int64_t max_total_bytes = 1024LL << 20;  // all scenes together (1 GiB)
-  std::int64_t max_scene_bytes = 256LL << 20;   // one upload's declared size (256 MiB)
+  std::int64_t max_scenes = 64;                     // stored + uploading
+  std::int64_t max_total_bytes = 1024LL << 20;      // all scenes together (1 GiB)
+  std::int64_t max_scene_bytes = 256LL << 20;       // one upload's declared size (256 MiB)
+  std::int64_t max_bytes_per_client = 512LL << 20;  // one client's scenes + uploads (512 MiB)
+  std::int64_t ttl_s = 3600;                        // a scene is dropped this long after its
+                                                    // upload completed; 0 = kept until deleted
 };
 
 // TLS on the listening port (server/security). No cert_file = plaintext.
@@ -55,17 +59,23 @@ struct ServiceLimits {
   int max_sessions = 32;                 // open streaming sessions, all clients together
   int session_idle_timeout_ms = 60'000;  // a session silent this long is ended
   int max_in_flight_per_client = 16;     // calls at once per client (token name, else peer IP)
+  // Decoding (checked from headers before anything is decoded; RESOURCE_EXHAUSTED naming the key).
+  std::int64_t max_decoded_points = 1LL << 24;              // declared points of one cloud file
+  std::int64_t max_decoded_pixels = 1LL << 24;              // width*height of one image
+  std::int64_t max_decoded_bytes_in_flight = 1024LL << 20;  // being decoded, all calls (1 GiB)
 };
 
 struct ServerConfig {
-  std::string listen_address = "0.0.0.0:50051";  // host:port; port 0 picks a free port
-  int worker_threads = 0;                        // planning threads; 0 = hardware concurrency
-  int queue_capacity = 16;                       // requests waiting for a worker
-  std::int64_t max_message_bytes = 64LL << 20;   // receive and send limit per message (64 MiB)
-  int keepalive_time_ms = 30'000;                // server pings an idle connection this often
-  int keepalive_timeout_ms = 10'000;             // and drops it when no ack comes in time
-  bool keepalive_permit_without_calls = true;    // clients may ping without open calls
-  int drain_timeout_ms = 5'000;                  // on shutdown, in-flight calls get this long
+  // host:port; port 0 picks a free port. Loopback by default: robot control on a
+  // network address needs TLS + tokens or insecure_robot_control (docs/security.md).
+  std::string listen_address = "127.0.0.1:50051";
+  int worker_threads = 0;                       // planning threads; 0 = hardware concurrency
+  int queue_capacity = 16;                      // requests waiting for a worker
+  std::int64_t max_message_bytes = 64LL << 20;  // receive and send limit per message (64 MiB)
+  int keepalive_time_ms = 30'000;               // server pings an idle connection this often
+  int keepalive_timeout_ms = 10'000;            // and drops it when no ack comes in time
+  bool keepalive_permit_without_calls = true;   // clients may ping without open calls
+  int drain_timeout_ms = 5'000;                 // on shutdown, in-flight calls get this long
   SceneStoreLimits scene_store;
   std::int64_t upload_chunk_max_bytes = 1LL << 20;  // per UploadScene chunk (1 MiB)
   LogFormat log_format = LogFormat::kText;
@@ -89,6 +99,9 @@ struct ServerConfig {
   GraspTrackerConfig tracking;  // TrackGrasp defaults
   TlsServerConfig tls;
   AuthConfig auth;
+  // RobotService on a non-loopback listen_address without TLS and tokens: refused
+  // at start-up unless this is true (then logged as a warning on every start).
+  bool insecure_robot_control = false;
   MetricsConfig metrics;
   ServiceLimits limits;
 };

@@ -43,20 +43,20 @@ Result<CloudPtr> Share(Result<PointCloud> cloud) {
   return CloudPtr(std::make_shared<const PointCloud>(std::move(cloud).value()));
 }
 
-Result<CloudPtr> DecodeFile(const v1::CloudFile& in) {
+Result<CloudPtr> DecodeFile(const v1::CloudFile& in, const DecodeLimits& limits) {
   if (in.data().empty()) return InvalidArgument("cloud_file.data", "empty");
   Result<CloudFileFormat> format =
       ResolveCloudFileFormat(in.format(), in.data(), "cloud_file.format");
   if (!format.ok()) return format.error();
-  Result<PointCloud> cloud = ReadCloudFile(in.data(), *format, "cloud_file.data");
+  Result<PointCloud> cloud = ReadCloudFile(in.data(), *format, "cloud_file.data", limits);
   if (!cloud.ok()) return cloud.error();
   if (!in.frame_id().empty()) cloud->frame_id = in.frame_id();
   if (cloud->empty()) return InvalidArgument("cloud_file.data", "the file holds no points");
   return Share(std::move(cloud));
 }
 
-Result<CloudPtr> DecodeRgbdCloud(const v1::RgbdFrame& in) {
-  Result<RgbdImages> images = DecodeRgbdFrame(in, "rgbd");
+Result<CloudPtr> DecodeRgbdCloud(const v1::RgbdFrame& in, const DecodeLimits& limits) {
+  Result<RgbdImages> images = DecodeRgbdFrame(in, "rgbd", limits);
   if (!images.ok()) return images.error();
   PointCloud cloud = BackProjectRgbd(*images);
   cloud.frame_id = in.depth().frame_id();
@@ -79,17 +79,18 @@ Result<CloudFileFormat> ResolveCloudFileFormat(v1::CloudFileFormat format, std::
   }
 }
 
-Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneStore& store) {
+Result<CloudPtr> DecodeScene(const v1::PlanGraspsRequest& request, const SceneStore& store,
+                             const std::string& client, const DecodeLimits& limits) {
   switch (request.scene_case()) {
     case v1::PlanGraspsRequest::kCloud:
       return Share(DecodePackedCloud(request.cloud(), "cloud"));
     case v1::PlanGraspsRequest::kCloudFile:
-      return DecodeFile(request.cloud_file());
+      return DecodeFile(request.cloud_file(), limits);
     case v1::PlanGraspsRequest::kRgbd:
-      return DecodeRgbdCloud(request.rgbd());
+      return DecodeRgbdCloud(request.rgbd(), limits);
     case v1::PlanGraspsRequest::kSceneName: {
       if (request.scene_name().empty()) return InvalidArgument("scene_name", "empty");
-      return store.Find(request.scene_name());
+      return store.Find(client, request.scene_name());
     }
     case v1::PlanGraspsRequest::SCENE_NOT_SET:
       break;

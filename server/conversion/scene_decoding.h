@@ -1,10 +1,12 @@
 #pragma once
 // The scene of a PlanGraspsRequest as a core PointCloud: packed fields
 // (UnpackCloud), PCD/PLY bytes (ReadCloudFile; format sniffed when
-// unspecified), depth (+ colour) images (RgbdToCloud), or an uploaded scene by
-// name (shared, not copied). INVALID_ARGUMENT naming the field ("cloud.data",
-// "cloud_file.data: header line 3: ...", "rgbd.depth.encoding"), NOT_FOUND for
-// an unknown scene_name. Thread-safe; reads `request` only.
+// unspecified), depth (+ colour) images (RgbdToCloud), or a scene `client`
+// uploaded, by name (shared, not copied). Files and images decode under
+// `limits` (RESOURCE_EXHAUSTED naming the limit). INVALID_ARGUMENT naming the
+// field ("cloud.data", "cloud_file.data: header line 3: ...",
+// "rgbd.depth.encoding"), NOT_FOUND for a scene_name `client` has not
+// uploaded. Thread-safe; reads `request` only.
 
 #include <memory>
 #include <string>
@@ -21,7 +23,9 @@
 namespace graspd::server {
 
 Result<std::shared_ptr<const PointCloud>> DecodeScene(const v1::PlanGraspsRequest& request,
-                                                      const SceneStore& store);
+                                                      const SceneStore& store,
+                                                      const std::string& client,
+                                                      const DecodeLimits& limits = DecodeLimits());
 
 // A packed cloud (UnpackCloud); errors name `field` ("cloud", "view.cloud").
 Result<PointCloud> DecodePackedCloud(const v1::PackedPointCloud& cloud, const std::string& field);

@@ -1,5 +1,6 @@
 #include "server/planning/grasp_planning_service.h"
 
+#include "server/planning/delete_scene.h"
 #include "server/planning/plan_grasps_reactor.h"
 #include "server/planning/stream_session_traits.h"
 #include "server/planning/upload_scene_reactor.h"
@@ -15,6 +16,12 @@ grpc::ServerUnaryReactor* GraspPlanningServiceImpl::PlanGrasps(grpc::CallbackSer
 grpc::ServerReadReactor<v1::UploadSceneRequest>* GraspPlanningServiceImpl::UploadScene(
     grpc::CallbackServerContext* context, v1::UploadSceneResponse* response) {
   return new UploadSceneReactor(context_, context, response);  // deletes itself
+}
+
+grpc::ServerUnaryReactor* GraspPlanningServiceImpl::DeleteScene(
+    grpc::CallbackServerContext* context, const v1::DeleteSceneRequest* request,
+    v1::DeleteSceneResponse* response) {
+  return server::DeleteScene(context_, context, *request, *response);
 }
 
 grpc::ServerBidiReactor<v1::BuildObjectModelRequest, v1::BuildObjectModelResponse>*

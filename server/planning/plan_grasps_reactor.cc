@@ -5,6 +5,7 @@
 #include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/status_mapping.h"
 #include "server/planning/plan_pipelines.h"
+#include "server/security/client_identity.h"
 
 namespace graspd::server {
 namespace {
@@ -69,7 +70,8 @@ void PlanGraspsReactor::RunOnWorker() {
     Reply(ToGrpcStatus(error));
   };
 
-  Result<PlanOutcome> outcome = RunPlanPipeline(*request_, settings_, service_, stop);
+  Result<PlanOutcome> outcome =
+      RunPlanPipeline(*request_, settings_, service_, ClientIdentity(*context_), stop);
   if (!outcome.ok()) return fail(outcome.error());
   const PlanResult& result = outcome->plan;
 

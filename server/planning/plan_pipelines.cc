@@ -116,9 +116,11 @@ PlanResult MultiViewPlanResult(CaptureResult capture, std::size_t max_grasps) {
 // against the request's gravity when given.
 Result<PlanOutcome> PlanMultiViewScene(const v1::PlanGraspsRequest& request,
                                        const PlanSettings& settings, const ServiceContext& service,
+                                       const std::string& client, const DecodeLimits& limits,
                                        const StopToken& stop) {
   const auto decode_start = Clock::now();
-  Result<std::shared_ptr<const PointCloud>> cloud = DecodeScene(request, service.scenes);
+  Result<std::shared_ptr<const PointCloud>> cloud =
+      DecodeScene(request, service.scenes, client, limits);
   if (!cloud.ok()) return cloud.error();
   const double decode_ms = MillisecondsSince(decode_start);
   const PointCloud& scene = **cloud;
@@ -157,15 +159,18 @@ Result<PlanOutcome> PlanMultiViewScene(const v1::PlanGraspsRequest& request,
 
 Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
                                     const PlanSettings& settings, const ServiceContext& service,
-                                    const StopToken& stop) {
+                                    const std::string& client, const StopToken& stop) {
   if (MaybeError e = stop.Check("decode")) return *e;
   const auto decode_start = Clock::now();
+  // Holds the decoded scene's bytes of limits.max_decoded_bytes_in_flight until we return.
+  ByteReservation decoded;
+  const DecodeLimits limits = service.DecodeLimitsFor(decoded);
   Result<PlanOutcome> outcome = Error{};
   if (settings.route == PlanRoute::kMultiView) {
-    outcome = PlanMultiViewScene(request, settings, service, stop);
+    outcome = PlanMultiViewScene(request, settings, service, client, limits, stop);
     if (!outcome.ok()) return outcome;
   } else if (settings.route == PlanRoute::kDetection || settings.route == PlanRoute::kGenerative) {
-    Result<RgbdImages> images = DecodeRgbdFrame(request.rgbd(), "rgbd");
+    Result<RgbdImages> images = DecodeRgbdFrame(request.rgbd(), "rgbd", limits);
     if (!images.ok()) return images.error();
     const double decode_ms = MillisecondsSince(decode_start);
     outcome = settings.route == PlanRoute::kDetection
@@ -175,7 +180,8 @@ Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
     outcome->frame_id = request.rgbd().depth().frame_id();
     outcome->decode_ms = decode_ms;
   } else {
-    Result<std::shared_ptr<const PointCloud>> cloud = DecodeScene(request, service.scenes);
+    Result<std::shared_ptr<const PointCloud>> cloud =
+        DecodeScene(request, service.scenes, client, limits);
     if (!cloud.ok()) return cloud.error();
     const double decode_ms = MillisecondsSince(decode_start);
     if (MaybeError e = CheckWorkspaceFrame(settings, (*cloud)->frame_id)) return *e;

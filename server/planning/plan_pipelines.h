@@ -24,10 +24,13 @@ struct PlanOutcome {
   std::optional<ArmChoice> arm_choice;  // when the request named arms
 };
 
-// Errors of decoding (INVALID_ARGUMENT, NOT_FOUND), of the pipeline, and
-// FAILED_PRECONDITION when a class target needs a detector and none is loaded.
+// Errors of decoding (INVALID_ARGUMENT, NOT_FOUND, RESOURCE_EXHAUSTED for the
+// limits.max_decoded_* limits), of the pipeline, and FAILED_PRECONDITION when a
+// class target needs a detector and none is loaded. `client` (ClientIdentity)
+// owns the scenes a scene_name may name. The decoded scene's bytes are held
+// against limits.max_decoded_bytes_in_flight until this returns.
 Result<PlanOutcome> RunPlanPipeline(const v1::PlanGraspsRequest& request,
                                     const PlanSettings& settings, const ServiceContext& service,
-                                    const StopToken& stop);
+                                    const std::string& client, const StopToken& stop);
 
 }  // namespace graspd::server

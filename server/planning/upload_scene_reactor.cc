@@ -6,6 +6,7 @@
 #include "server/calls/request_id.h"
 #include "server/conversion/scene_decoding.h"
 #include "server/conversion/status_mapping.h"
+#include "server/security/client_identity.h"
 
 namespace graspd::server {
 
@@ -102,8 +103,9 @@ MaybeError UploadSceneReactor::BeginUpload(const v1::UploadSceneHeader& header) 
   }
   Result<CloudFileFormat> format = ResolveCloudFileFormat(header_->format(), "", "header.format");
   if (!format.ok()) return format.error();
-  Result<SceneStore::Reservation> reservation =
-      service_.scenes.Reserve(header_->scene_name(), static_cast<std::int64_t>(declared));
+  // The scene belongs to this client: another one can neither see nor replace it.
+  Result<SceneStore::Reservation> reservation = service_.scenes.Reserve(
+      ClientIdentity(*context_), header_->scene_name(), static_cast<std::int64_t>(declared));
   if (!reservation.ok()) return reservation.error();
   reservation_.emplace(std::move(reservation).value());
   bytes_.reserve(static_cast<std::size_t>(declared));
@@ -139,7 +141,9 @@ void UploadSceneReactor::ParseAndCommit() {
   Result<CloudFileFormat> format =
       ResolveCloudFileFormat(header_->format(), bytes_, "header.format");
   if (!format.ok()) return Reply(ToGrpcStatus(format.error()));
-  Result<PointCloud> cloud = ReadCloudFile(bytes_, *format, "chunk");
+  ByteReservation decoded;  // of limits.max_decoded_bytes_in_flight, until committed
+  Result<PointCloud> cloud =
+      ReadCloudFile(bytes_, *format, "chunk", service_.DecodeLimitsFor(decoded));
   if (!cloud.ok()) return Reply(ToGrpcStatus(cloud.error()));
   if (cloud->empty()) {
     return Reply(ToGrpcStatus(InvalidArgument("chunk", "the file holds no points")));

@@ -7,6 +7,9 @@
 #include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/status_mapping.h"
 #include "server/planning/plan_pipelines.h"
+#include "server/security/client_identity.h"
+#include "server/security/robot_access.h"
+#include "server/security/robot_audit.h"
 
 namespace graspd::server {
 PickReactor::PickReactor(ServiceContext& service, RobotRegistry& registry,
@@ -21,6 +24,11 @@ PickReactor::PickReactor(ServiceContext& service, RobotRegistry& registry,
   job_state_->reactor = this;
   context_->AddTrailingMetadata(kRequestIdKey, log_.request_id());
   log_.Add({"robot", request_->robot()});
+  // Security (server/security): the token's robots; End writes the audit line.
+  if (grpc::Status access = CheckRobotAccess(*context_, request_->robot()); !access.ok()) {
+    End(access);
+    return;
+  }
   Result<AdmissionTicket> ticket = service_.AdmitSession(*context_, "Pick", nullptr);
   if (!ticket.ok()) {
     End(ToGrpcStatus(ticket.error()));
@@ -91,7 +99,8 @@ void PickReactor::PlanOnWorker() {
     return std::nullopt;
   });
   v1::PlanGraspsRequest plan = request_->plan();
-  Result<PlanOutcome> outcome = RunPlanPipeline(plan, settings_, service_, stop);
+  Result<PlanOutcome> outcome =
+      RunPlanPipeline(plan, settings_, service_, ClientIdentity(*context_), stop);
   auto planning_done = [this] {
     std::lock_guard lock(job_state_->mu);
     job_state_->planning = false;
@@ -131,29 +140,51 @@ void PickReactor::PlanOnWorker() {
   *planned.mutable_grasp() = job.grasps(0);
   planned.set_message(std::to_string(job.grasps_size()) + " grasps planned");
 
-  std::weak_ptr<JobState> state = job_state_;
-  Result<std::string> job_id = Error{ErrorCode::kCancelled, "", "cancelled before the job started"};
   {
-    // Progress (on the Attach thread) waits for this lock, so job_id is known first.
     std::lock_guard lock(job_state_->mu);
     job_state_->planning = false;
-    if (!job_state_->cancelled) {
-      Send(std::move(planned));
-      job_id = registry_.StartJob(request_->robot(), job,
-                                  [state](const v1::JobProgress& p, bool terminal) {
-                                    if (auto s = state.lock()) {
-                                      std::lock_guard reactor_lock(s->mu);
-                                      if (s->reactor) s->reactor->OnJobProgress(p, terminal);
-                                    }
-                                  });
-      if (job_id.ok()) {
-        job_ = std::move(job);
+    if (job_state_->cancelled) {
+      return End(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled before the job started"));
+    }
+    // Before the job exists: its progress (on the Attach thread) reads job_.
+    job_ = job;
+    job_state_->starting = true;
+    Send(std::move(planned));
+  }
+  std::weak_ptr<JobState> state = job_state_;
+  // Without job_state_->mu: the registry may call the listener (which takes it)
+  // from a thread that holds the Attach stream's lock, and StartJob takes that
+  // lock to send the job: holding both in opposite orders deadlocked.
+  Result<std::string> job_id =
+      registry_.StartJob(request_->robot(), std::move(job),
+                         [state](const v1::JobProgress& p, bool terminal) {
+                           if (auto s = state.lock()) {
+                             std::lock_guard reactor_lock(s->mu);
+                             if (s->reactor) s->reactor->OnJobProgress(p, terminal);
+                           }
+                         });
+  bool cancel_now = false;
+  {
+    std::lock_guard lock(job_state_->mu);
+    job_state_->starting = false;
+    // The job's progress may have ended the call meanwhile; once OnDone ran
+    // (reactor reset, under this lock) context_ is gone.
+    if (job_id.ok() && job_state_->reactor != nullptr) {
+      {
+        std::lock_guard id_lock(job_state_->id_mu);
         job_state_->job_id = *job_id;
-        log_.Add({"job", *job_id});
       }
+      log_.Add({"job", *job_id});
+      AuditRobotCall(service_.logger, *context_, "pick_started", request_->robot(), *job_id,
+                     grpc::Status::OK);
+      cancel_now = job_state_->cancelled;  // the caller left while the job was being sent
     }
   }
-  if (!job_id.ok()) End(ToGrpcStatus(job_id.error()));
+  if (!job_id.ok()) return End(ToGrpcStatus(job_id.error()));
+  if (cancel_now) {
+    registry_.CancelJob(request_->robot(), *job_id, "the caller cancelled");
+    End(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled"));
+  }
 }
 
 void PickReactor::OnJobProgress(const v1::JobProgress& progress, bool terminal) {
@@ -176,6 +207,14 @@ void PickReactor::Send(v1::PickResponse response) { writer_.Send(std::move(respo
 
 void PickReactor::End(const grpc::Status& status) {
   std::call_once(ended_, [&] {
+    // End may run with job_state_->mu held (terminal progress) or not, and the
+    // job's progress may end the call before the worker recorded job_id: id_mu.
+    std::string job_id;
+    {
+      std::lock_guard id_lock(job_state_->id_mu);
+      job_id = job_state_->job_id;
+    }
+    AuditRobotCall(service_.logger, *context_, "pick", request_->robot(), job_id, status);
     ticket_.reset();
     log_.Finish(status);
     writer_.FinishAfterWrites(status);

@@ -20,6 +20,8 @@ graspd_test(plan_grasps_limits_test SOURCES plan_grasps_limits_test.cc
             DEPS graspd_server_test_support)
 graspd_test(upload_scene_service_test SOURCES upload_scene_service_test.cc
             DEPS graspd_server_test_support)
+graspd_test(scene_ownership_service_test SOURCES scene_ownership_service_test.cc
+            DEPS graspd_server_test_support graspd_test_certificates)
 graspd_test(pipeline_b_service_test SOURCES pipeline_b_service_test.cc
             DEPS graspd_server_test_support)
 graspd_test(track_grasp_service_test SOURCES track_grasp_service_test.cc

@@ -80,7 +80,7 @@ TEST(FaultDeadlineStormTest, TinyDeadlinesEndOkOrDeadlineExceededAndFreeEverythi
   // upload's reservation is left.
   const SceneStore& scenes = server.server().scenes();
   ASSERT_TRUE(TinyUpload(server.stub(), "storm-probe", bytes, std::chrono::seconds(60)).ok());
-  const Result<std::shared_ptr<const PointCloud>> one = scenes.Find("storm-probe");
+  const Result<std::shared_ptr<const PointCloud>> one = scenes.Find("127.0.0.1", "storm-probe");
   ASSERT_TRUE(one.ok());
   const std::int64_t footprint = SceneStore::FootprintBytes(**one);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);

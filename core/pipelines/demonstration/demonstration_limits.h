@@ -20,6 +20,9 @@ struct DemonstrationLimits {
   std::uint32_t max_points_per_part = 1'000'000;
   std::uint32_t default_points_per_part = 10'000;
   std::uint64_t max_pending_frames = 10'000;  // frames waiting for a later glove sample
+  // Glove samples kept for frames still to come (a glove streaming without
+  // frames would otherwise grow the session without end); ~100 s at 1 kHz.
+  std::uint64_t max_pending_glove_samples = 100'000;
 };
 
 // INVALID_ARGUMENT naming "demonstration.<key>" for a limit < 1 or a
@@ -34,6 +37,7 @@ inline MaybeError ValidateDemonstrationLimits(const DemonstrationLimits& d) {
       {"max_points_per_part", d.max_points_per_part >= 1},
       {"default_points_per_part", d.default_points_per_part >= 1},
       {"max_pending_frames", d.max_pending_frames >= 1},
+      {"max_pending_glove_samples", d.max_pending_glove_samples >= 1},
   };
   for (const auto& [key, ok] : at_least_one) {
     if (!ok)

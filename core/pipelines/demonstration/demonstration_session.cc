@@ -124,6 +124,13 @@ Result<std::vector<ProcessedFrame>> DemonstrationSession::AddPoses(
 Result<std::vector<ProcessedFrame>> DemonstrationSession::AddGloveSample(
     double t_s, std::vector<Eigen::Vector3d> p_GF) {
   if (!setup_.glove) return InvalidArgument("glove_sample", "the set-up has no glove");
+  // Samples are freed as frames use them; without frames they would pile up.
+  if (glove_.size() >= limits_.max_pending_glove_samples) {
+    return Error{ErrorCode::kResourceExhausted, "glove_sample",
+                 std::to_string(glove_.size()) +
+                     " glove samples are waiting for frames (demonstration."
+                     "max_pending_glove_samples); send the frames they belong to"};
+  }
   if (MaybeError e = glove_.Add(t_s, std::move(p_GF))) return *e;
   return Drain(false);
 }

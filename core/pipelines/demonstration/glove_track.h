@@ -34,6 +34,8 @@ class GloveTrack {
   void DropBefore(double t_s);
 
   std::size_t num_fingers() const { return num_fingers_; }
+  // Samples held.
+  std::size_t size() const { return samples_.size(); }
 
  private:
   struct Sample {

@@ -182,7 +182,8 @@ class DemonstrationLimitsTest : public ::testing::Test {
     limits_.max_mesh_bytes = 100;
     limits_.max_frame_bytes = 64;
     limits_.max_frames = 2;
-    context_.reset(new ServiceContext{config_, pool_, scenes_, logger_, {}, {}, nullptr});
+    context_.reset(
+        new ServiceContext{config_, pool_, scenes_, logger_, {}, {}, nullptr, nullptr, nullptr});
     service_ = std::make_unique<DemonstrationServiceImpl>(*context_, limits_);
     grpc::ServerBuilder builder;
     int port = 0;
