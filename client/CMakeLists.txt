@@ -8,14 +8,16 @@ find_package(yaml-cpp REQUIRED)
 
 graspd_library(graspd_client
   SOURCES graspd_client.cc health_check.cc robot_client.cc channel_credentials.cc
-  PUBLIC_DEPS graspd_proto)
+  PUBLIC_DEPS graspd_proto
+  PRIVATE_DEPS graspd_core_common)
 
 graspd_library(graspd_graspctl
   SOURCES
     # The command line: one table of commands (command_table.cc), each in commands/.
     graspctl/args.cc graspctl/commands.cc graspctl/command_table.cc
     graspctl/commands/health_command.cc graspctl/commands/plan_command.cc
-    graspctl/commands/upload_command.cc graspctl/commands/make_scene_command.cc
+    graspctl/commands/upload_command.cc graspctl/commands/delete_scene_command.cc
+    graspctl/commands/make_scene_command.cc
     graspctl/commands/bench_command.cc graspctl/commands/demo_command.cc
     graspctl/commands/eval_cornell_command.cc graspctl/commands/capture_command.cc
     graspctl/commands/batch_command.cc graspctl/commands/pick_command.cc

@@ -33,15 +33,24 @@ std::shared_ptr<grpc::Channel> CreateClientChannel(const ClientOptions& options)
   grpc::ChannelArguments args;
   args.SetMaxReceiveMessageSize(options.max_message_bytes);
   args.SetMaxSendMessageSize(options.max_message_bytes);
-  if (options.exclusive_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  // graspd binds a connection to the first token on it (docs/security.md): a
+  // channel with a token gets its own connection, never one shared with a
+  // channel of this process that carries another token.
+  if (options.exclusive_connection || !options.token.empty()) {
+    args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  }
   // pick_first would pin every call to the first address of a dns:/// target.
   args.SetLoadBalancingPolicyName("round_robin");
   if (options.tls.enabled && !options.tls.server_name.empty()) {
     args.SetSslTargetNameOverride(options.tls.server_name);
   }
-  // Unreadable TLS files: null credentials make a channel whose every call fails
-  // (never a silent fallback to plaintext); callers report
-  // MakeChannelCredentials' error first.
+  // Unreadable TLS files, or a token that would go out in plaintext to the
+  // network: null credentials make a channel whose every call fails (never a
+  // silent fallback to plaintext); callers report MakeChannelCredentials' or
+  // TokenTransportProblem's error first.
+  if (!TokenTransportProblem(options.address, options.tls, options.token).empty()) {
+    return grpc::CreateCustomChannel(options.address, nullptr, args);
+  }
   return grpc::CreateCustomChannel(options.address, MakeChannelCredentials(options.tls).credentials,
                                    args);
 }
@@ -67,6 +76,15 @@ grpc::Status GraspdClient::PlanGrasps(const v1::PlanGraspsRequest& request,
   grpc::ClientContext context;
   PrepareContext(context, call, options_);
   return stub_->PlanGrasps(&context, request, response);
+}
+
+grpc::Status GraspdClient::DeleteScene(const std::string& scene_name,
+                                       v1::DeleteSceneResponse* response, const CallOptions& call) {
+  grpc::ClientContext context;
+  PrepareContext(context, call, options_);
+  v1::DeleteSceneRequest request;
+  request.set_scene_name(scene_name);
+  return stub_->DeleteScene(&context, request, response);
 }
 
 grpc::Status GraspdClient::UploadScene(const std::string& scene_name, std::string_view bytes,

@@ -82,6 +82,10 @@ class GraspdClient {
   grpc::Status PlanGrasps(const graspd::v1::PlanGraspsRequest& request,
                           graspd::v1::PlanGraspsResponse* response, const CallOptions& call = {});
 
+  // Removes a scene this client uploaded (NOT_FOUND for any other name).
+  grpc::Status DeleteScene(const std::string& scene_name, graspd::v1::DeleteSceneResponse* response,
+                           const CallOptions& call = {});
+
   // Streams the header (name, format, total size, frame) then `bytes` in chunks
   // of at most kUploadChunkBytes. An empty name lets the server pick one.
   grpc::Status UploadScene(const std::string& scene_name, std::string_view bytes,

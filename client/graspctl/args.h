@@ -36,6 +36,7 @@ enum class Command {
   kRobots,
   kEstop,
   kBatch,
+  kDeleteScene,
 };
 
 // Every command's arguments; only those of `command` are meaningful.
@@ -46,6 +47,7 @@ struct GraspctlArgs {
   int health_deadline_ms = 5'000;
   PlanArgs plan;
   UploadArgs upload;
+  std::string delete_scene;  // delete-scene NAME
   MakeSceneArgs make_scene;
   BenchArgs bench;
   DemoArgs demo;

@@ -3,6 +3,7 @@
 #include "client/graspctl/commands/batch_command.h"
 #include "client/graspctl/commands/bench_command.h"
 #include "client/graspctl/commands/capture_command.h"
+#include "client/graspctl/commands/delete_scene_command.h"
 #include "client/graspctl/commands/demo_command.h"
 #include "client/graspctl/commands/estop_command.h"
 #include "client/graspctl/commands/eval_cornell_command.h"
@@ -20,6 +21,7 @@ std::span<const CommandSpec> GraspctlCommands() {
       {Command::kHealth, AddHealthCommand, RunHealth},
       {Command::kPlan, AddPlanCommand, RunPlan},
       {Command::kUpload, AddUploadCommand, RunUpload},
+      {Command::kDeleteScene, AddDeleteSceneCommand, RunDeleteScene},
       {Command::kMakeScene, AddMakeSceneCommand, RunMakeScene},
       {Command::kBench, AddBenchCommand, RunBenchCommand},
       {Command::kDemo, AddDemoCommand, RunDemo},

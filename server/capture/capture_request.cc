@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/io/decode_limits.h"
 #include "proto/convert/rgbd_conversion.h"
 #include "server/conversion/plan_request_conversion.h"
 #include "server/planning/pipeline_configs.h"
@@ -131,6 +132,14 @@ Result<CaptureSettings> ConvertCaptureHeader(const v1::ReconstructCaptureHeader&
   }
   if (!s.is_cloud()) {
     if (auto e = ConvertCamera(header.camera(), s.input.camera)) return *e;
+    // Every frame decodes to this size: refuse an absurd one before any image arrives.
+    DecodeLimits pixels;
+    pixels.max_pixels = static_cast<std::uint64_t>(config.limits.max_decoded_pixels);
+    pixels.max_pixels_name = "limits.max_decoded_pixels";
+    const PinholeIntrinsics& k = s.input.camera.intrinsics;
+    if (auto e = CheckDeclaredPixels(k.width_px, k.height_px, pixels, "header.camera.intrinsics")) {
+      return *e;
+    }
     switch (header.pose_convention()) {
       case v1::POSE_CONVENTION_OPENCV:
         s.convention = CapturePoseConvention::kOpenCv;

@@ -79,9 +79,8 @@ Result<CaptureInput> ReconstructCaptureReactor::DecodeInput(const StopToken& sto
   const CaptureSettings& settings = *upload_.settings();
   CaptureInput input = settings.input;
   if (settings.is_cloud()) {
-    ByteReservation decoded;  // of limits.max_decoded_bytes_in_flight, while parsing
     Result<PointCloud> cloud =
-        ReadPly(upload_.cloud_bytes(), "cloud", service_.DecodeLimitsFor(decoded));
+        ReadPly(upload_.cloud_bytes(), "cloud", service_.DecodeLimitsFor(decoded_));
     upload_.Clear();
     if (!cloud.ok()) return cloud.error();
     if (settings.meters_per_unit != 1.0) {
@@ -91,6 +90,16 @@ Result<CaptureInput> ReconstructCaptureReactor::DecodeInput(const StopToken& sto
     cloud->frame_id = input.frame_id;
     input.cloud_W = std::move(cloud).value();
     return input;
+  }
+  // Every frame decodes to the camera's size: RGB (3 bytes a pixel) and metres of depth (4).
+  const PinholeIntrinsics& k = input.camera.intrinsics;
+  std::uint64_t decoded_bytes = 0;
+  for (const PendingCaptureFrame& f : upload_.frames()) {
+    decoded_bytes += std::uint64_t{k.width_px} * k.height_px * (f.depth ? 7 : 3);
+  }
+  if (MaybeError e = AdmitDecode(decoded_bytes, service_.DecodeLimitsFor(decoded_))) {
+    upload_.Clear();
+    return *e;
   }
   Result<std::vector<CaptureFrame>> frames =
       DecodeCaptureFrames(upload_.frames(), input.camera, stop);
@@ -142,8 +151,9 @@ bool ReconstructCaptureReactor::EndIdle(const Error& idle) {
 
 void ReconstructCaptureReactor::Reply(const grpc::Status& status) {
   replied_ = true;
-  upload_.Clear();  // an unfinished or failed capture keeps nothing
-  ticket_.reset();  // before the client hears the outcome, so its next call is admitted
+  upload_.Clear();   // an unfinished or failed capture keeps nothing
+  decoded_.reset();  // RunOnWorker drops the decoded input right after
+  ticket_.reset();   // before the client hears the outcome, so its next call is admitted
   log_.Finish(status);
   Finish(status);  // `this` may be deleted from here on
 }

@@ -53,6 +53,8 @@ class ReconstructCaptureReactor final
   CallLog log_;
   v1::ReconstructCaptureRequest message_;
   CaptureUpload upload_;
+  // The decoded frames' or cloud's bytes of limits.max_decoded_bytes_in_flight, until Reply.
+  ByteReservation decoded_;
   std::atomic<bool> cancelled_{false};
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point stream_ended_;

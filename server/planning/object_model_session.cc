@@ -7,6 +7,7 @@
 #include "server/conversion/plan_request_conversion.h"
 #include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/scene_decoding.h"
+#include "server/limits/decode_admission.h"
 #include "server/planning/pipeline_configs.h"
 
 namespace graspd::server {
@@ -70,6 +71,7 @@ Result<ObjectModelSession> ObjectModelSession::Create(
   s.pipeline_.emplace(model, DetectionConfigFrom(config), *gripper,
                       setup.max_grasps() > 0 ? setup.max_grasps() : config.default_max_grasps);
   s.world_frame_id_ = setup.world_frame_id();
+  s.limits_ = config.limits;
   return s;
 }
 
@@ -78,7 +80,11 @@ Result<PointCloud> ObjectModelSession::ObjectFromRgbd(
   if (!target_.image_box && target_.class_name.empty()) {
     return InvalidArgument("setup.target", "RGB-D views need a target (class_name or image_box)");
   }
-  Result<RgbdImages> images = DecodeRgbdFrame(frame, "view.rgbd");
+  // One view at a time per session (limits.max_sessions bound the sessions): the
+  // pixel limit, no in-flight budget.
+  ByteReservation unbudgeted;
+  Result<RgbdImages> images =
+      DecodeRgbdFrame(frame, "view.rgbd", ServiceDecodeLimits(limits_, nullptr, unbudgeted));
   if (!images.ok()) return images.error();
   Result<FoundTarget> found = FindTargetInFrame(target_, *images, *models_, "setup.target");
   if (!found.ok()) return found.error();

@@ -42,6 +42,7 @@ class ObjectModelSession {
   std::optional<SegmentationMethod> method_override_;
   std::string world_frame_id_;
   std::optional<ObjectModelPipeline> pipeline_;
+  ServiceLimits limits_;  // limits.max_decoded_pixels for each view's images
   std::uint32_t view_index_ = 0;
 };
 

@@ -10,6 +10,7 @@
 #include "server/conversion/plan_request_conversion.h"
 #include "server/conversion/plan_response_conversion.h"
 #include "server/conversion/scene_decoding.h"
+#include "server/limits/decode_admission.h"
 
 namespace graspd::server {
 namespace {
@@ -73,6 +74,7 @@ Result<TrackGraspSession> TrackGraspSession::Create(const v1::TrackGraspSetup& s
   }
   tracking_setup.crop_to_target = setup.crop_to_target();
   s.world_frame_id_ = setup.world_frame_id();
+  s.limits_ = config.limits;
   s.pipeline_.emplace(std::move(tracking_setup), s.models_->depth_planner(),
                       s.models_->detector.get());
   return s;
@@ -84,7 +86,11 @@ Result<v1::TrackGraspResponse> TrackGraspSession::AddFrame(const v1::TrackFrame&
   response.set_frame_index(frame_index_++);
   Result<Pose> X_WC = FromProtoPose(frame.camera_pose(), "frame.camera_pose");
   if (!X_WC.ok()) return X_WC.error();
-  Result<RgbdImages> images = DecodeRgbdFrame(frame.rgbd(), "frame.rgbd");
+  // One frame at a time per session (limits.max_sessions bound the sessions): the
+  // pixel limit, no in-flight budget.
+  ByteReservation unbudgeted;
+  Result<RgbdImages> images = DecodeRgbdFrame(frame.rgbd(), "frame.rgbd",
+                                              ServiceDecodeLimits(limits_, nullptr, unbudgeted));
   if (!images.ok()) return images.error();
   Result<TrackedFrameResult> tracked =
       pipeline_->AddFrame(*images, *X_WC, frame.time_s(), "setup.target");

@@ -35,6 +35,7 @@ class TrackGraspSession {
   std::shared_ptr<const PipelineModels> models_;  // outlives pipeline_'s references
   std::string world_frame_id_;
   std::optional<GraspTrackingPipeline> pipeline_;
+  ServiceLimits limits_;  // limits.max_decoded_pixels for each frame's images
   std::uint32_t frame_index_ = 0;
 };
 

@@ -12,6 +12,7 @@
 #include "core/io/cloud_file.h"
 #include "core/scene/synthetic_tabletop_scene.h"
 #include "server/graspd_server.h"
+#include "tests/client/run_graspctl.h"
 #include "tests/support/test_data.h"
 
 namespace graspd {
@@ -112,6 +113,27 @@ TEST_F(ClientServerTest, RpcErrorsKeepTheirCode) {
   tiny.deadline = std::chrono::milliseconds(1);
   EXPECT_EQ(client_->PlanGrasps(ExampleRequest(), &response, tiny).error_code(),
             grpc::StatusCode::DEADLINE_EXCEEDED);
+}
+
+TEST_F(ClientServerTest, GraspctlDeleteSceneRemovesTheUploadedScene) {
+  const std::string pcd =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+      "POINTS 2\nDATA ascii\n0 0 1\n1 0 1\n";
+  graspd::v1::UploadSceneResponse uploaded;
+  ASSERT_TRUE(
+      client_->UploadScene("to_delete", pcd, graspd::v1::CLOUD_FILE_FORMAT_PCD, {}, &uploaded)
+          .ok());
+  std::string out, err;
+  EXPECT_EQ(graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out,
+                                        &err),
+            graspctl::kExitOk)
+      << err;
+  EXPECT_EQ(out, "deleted to_delete (24 bytes freed)\n");
+  EXPECT_EQ(server_->scenes().scene_count(), 0u);
+  EXPECT_EQ(graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out,
+                                        &err),
+            graspctl::kExitRpcError);
+  EXPECT_NE(err.find("NOT_FOUND"), std::string::npos) << err;
 }
 
 TEST_F(ClientServerTest, UploadChunksWithProgressThenPlanByName) {

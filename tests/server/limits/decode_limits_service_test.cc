@@ -1,12 +1,13 @@
 // limits.max_decoded_points / limits.max_decoded_pixels on a real graspd with
 // the default config: a few hundred bytes whose header declares a huge cloud
 // or image are refused RESOURCE_EXHAUSTED naming the limit, before anything is
-// decoded (a plan by cloud file, by RGB-D images and an upload alike), and the
-// server carries on.
+// decoded (a plan by cloud file, by RGB-D images, an upload and a capture's
+// camera alike), and the server carries on.
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "graspd/v1/capture_service.grpc.pb.h"
 #include "tests/server/test_server.h"
 
 namespace graspd::server::testing {
@@ -95,6 +96,29 @@ TEST(DecodeLimitsServiceTest, PngDeclaringTooManyPixelsIsResourceExhausted) {
   EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
   EXPECT_EQ(s.error_message().rfind("limits.max_decoded_pixels: ", 0), 0u) << s.error_message();
   EXPECT_EQ(CheckHealth(server.channel(), ""), 1);
+}
+
+TEST(DecodeLimitsServiceTest, CaptureCameraOverThePixelLimitIsRefusedAtTheHeader) {
+  TestServer server;
+  auto stub = v1::CaptureService::NewStub(server.channel());
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+  v1::ReconstructCaptureResponse response;
+  auto writer = stub->ReconstructCapture(&context, &response);
+  v1::ReconstructCaptureRequest header;
+  header.mutable_header()->set_frame_count(1);
+  v1::CameraIntrinsics& k = *header.mutable_header()->mutable_camera()->mutable_intrinsics();
+  k.set_width_px(8192);  // 2^26 pixels per frame, each decoded before reconstruction
+  k.set_height_px(8192);
+  k.set_fx_px(5000);
+  k.set_fy_px(5000);
+  k.set_cx_px(4096);
+  k.set_cy_px(4096);
+  writer->Write(header);
+  writer->WritesDone();
+  const grpc::Status s = writer->Finish();
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << s.error_message();
+  EXPECT_EQ(s.error_message().rfind("limits.max_decoded_pixels: ", 0), 0u) << s.error_message();
 }
 
 }  // namespace
