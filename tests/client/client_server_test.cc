@@ -124,15 +124,15 @@ TEST_F(ClientServerTest, GraspctlDeleteSceneRemovesTheUploadedScene) {
       client_->UploadScene("to_delete", pcd, graspd::v1::CLOUD_FILE_FORMAT_PCD, {}, &uploaded)
           .ok());
   std::string out, err;
-  EXPECT_EQ(graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out,
-                                        &err),
-            graspctl::kExitOk)
+  EXPECT_EQ(
+      graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out, &err),
+      graspctl::kExitOk)
       << err;
   EXPECT_EQ(out, "deleted to_delete (24 bytes freed)\n");
   EXPECT_EQ(server_->scenes().scene_count(), 0u);
-  EXPECT_EQ(graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out,
-                                        &err),
-            graspctl::kExitRpcError);
+  EXPECT_EQ(
+      graspctl::testing::RunWords({"--server", address_, "delete-scene", "to_delete"}, &out, &err),
+      graspctl::kExitRpcError);
   EXPECT_NE(err.find("NOT_FOUND"), std::string::npos) << err;
 }
 
