@@ -39,22 +39,26 @@ struct BridgeSession::Stream {
   std::atomic<std::int64_t> last_server_ms{NowMs()};
   std::atomic<int> server_timeout_ms{1000};
   std::atomic<bool> broken{false};
+  bool ending = false;  // guarded by BridgeSession::mu_: no job starts once set
+  const BridgeSessionHooks* hooks = nullptr;
 
   bool Write(const v1::AttachRequest& message) {
     std::lock_guard lock(write_mu);
     if (broken.load()) return false;
+    if (hooks->before_write) hooks->before_write();
     if (!rw->Write(message)) broken = true;
     return !broken.load();
   }
 };
 
 BridgeSession::BridgeSession(CellConfig cell, std::vector<std::unique_ptr<BridgeArm>> arms,
-                             GraspdLink link)
+                             GraspdLink link, BridgeSessionHooks hooks)
     : cell_(std::move(cell)),
       arms_(std::move(arms)),
       credentials_(std::move(link.credentials)),
       channel_args_(LinkChannelArguments(link)),
-      token_(std::move(link.token)) {
+      token_(std::move(link.token)),
+      hooks_(std::move(hooks)) {
   if (!credentials_) credentials_ = grpc::InsecureChannelCredentials();
 }
 
@@ -64,9 +68,9 @@ BridgeSession::~BridgeSession() {
 }
 
 void BridgeSession::Stop() {
+  std::lock_guard lock(mu_);
   stop_ = true;
   job_stop_ = true;
-  std::lock_guard lock(mu_);
   if (current_ != nullptr) current_->context.TryCancel();
 }
 
@@ -81,7 +85,10 @@ void BridgeSession::Note(const std::string& event) {
 }
 
 void BridgeSession::HoldArms(const std::string& why) {
-  job_stop_ = true;
+  {
+    std::lock_guard lock(mu_);
+    job_stop_ = true;
+  }
   for (auto& arm : arms_) arm->arm->Stop();
   std::lock_guard lock(mu_);
   ++status_.holds;
@@ -167,14 +174,24 @@ void BridgeSession::StartJob(Stream& stream, const v1::PickJob& job) {
   }
   if (job_running_.load()) return refuse("the bridge is running job " + job_id_);
   if (job_thread_.joinable()) job_thread_.join();
-  job_stop_ = false;
-  job_running_ = true;
-  job_id_ = job.job_id();
+  if (hooks_.before_job_start) hooks_.before_job_start();
+  bool ending = false;
   {
+    // Checked and reset together under mu_, where Stop() and the stream's end
+    // set them: a stop that came first is never undone.
     std::lock_guard lock(mu_);
-    ++status_.jobs_started;
-    status_.last_event = "job " + job.job_id() + " started";
+    ending = stop_.load() || stream.ending;
+    if (ending) {
+      status_.last_event = "job " + job.job_id() + " refused: the link to graspd is ending";
+    } else {
+      job_stop_ = false;
+      job_running_ = true;
+      job_id_ = job.job_id();
+      ++status_.jobs_started;
+      status_.last_event = "job " + job.job_id() + " started";
+    }
   }
+  if (ending) return refuse("the bridge is stopping or its link to graspd is ending");
   job_thread_ = std::thread([this, &stream, job] {
     std::vector<BridgeArm*> arms;
     for (auto& a : arms_) arms.push_back(a.get());
@@ -204,6 +221,7 @@ void BridgeSession::ServeOnce() {
   auto channel = grpc::CreateCustomChannel(cell_.graspd_address, credentials_, channel_args_);
   auto stub = v1::RobotService::NewStub(channel);
   Stream stream;
+  stream.hooks = &hooks_;
   if (!token_.empty()) stream.context.AddMetadata("authorization", "Bearer " + token_);
   stream.rw = stub->Attach(&stream.context);
   {
@@ -240,6 +258,12 @@ void BridgeSession::ServeOnce() {
             status_.emergency_stopped = true;
           }
           HoldArms("emergency stop: " + message.emergency_stop().reason());
+          // The arms are stopped: tell graspd (servers that expect no ack send stop_id 0).
+          if (message.emergency_stop().stop_id() != 0) {
+            v1::AttachRequest ack;
+            ack.mutable_emergency_stop_ack()->set_stop_id(message.emergency_stop().stop_id());
+            stream.Write(ack);
+          }
           break;
         }
         default:
@@ -249,22 +273,32 @@ void BridgeSession::ServeOnce() {
     stream.broken = true;
   });
 
-  std::int64_t last_state_ms = 0;
-  std::string ended_because = "the link to graspd broke";
-  while (!stop_.load() && !stream.broken.load()) {
-    std::this_thread::sleep_for(milliseconds(std::min(cell_.heartbeat_period_ms, 50)));
-    const std::int64_t now = NowMs();
-    v1::AttachRequest heartbeat;
-    heartbeat.mutable_heartbeat()->set_sequence(static_cast<std::uint64_t>(now));
-    stream.Write(heartbeat);
-    if (now - last_state_ms >= cell_.state_period_ms) {
-      last_state_ms = now;
-      for (v1::ArmState& state : ArmStates()) {
-        v1::AttachRequest message;
-        *message.mutable_arm_state() = std::move(state);
-        stream.Write(message);
+  // Heartbeats and arm states on their own thread: a write can block (graspd
+  // not reading), and the silence watch below must go on meanwhile.
+  std::atomic<bool> writer_done{false};
+  std::thread writer([&] {
+    std::int64_t last_state_ms = 0;
+    while (!writer_done.load() && !stream.broken.load()) {
+      std::this_thread::sleep_for(milliseconds(std::min(cell_.heartbeat_period_ms, 50)));
+      const std::int64_t now = NowMs();
+      v1::AttachRequest heartbeat;
+      heartbeat.mutable_heartbeat()->set_sequence(static_cast<std::uint64_t>(now));
+      stream.Write(heartbeat);
+      if (now - last_state_ms >= cell_.state_period_ms) {
+        last_state_ms = now;
+        for (v1::ArmState& state : ArmStates()) {
+          v1::AttachRequest message;
+          *message.mutable_arm_state() = std::move(state);
+          stream.Write(message);
+        }
       }
     }
+  });
+
+  std::string ended_because = "the link to graspd broke";
+  while (!stop_.load() && !stream.broken.load()) {
+    std::this_thread::sleep_for(milliseconds(10));
+    const std::int64_t now = NowMs();
     const int timeout = std::max(stream.server_timeout_ms.load(), 2 * cell_.heartbeat_period_ms);
     if (now - stream.last_server_ms.load() > timeout) {
       ended_because =
@@ -272,14 +306,21 @@ void BridgeSession::ServeOnce() {
       break;
     }
   }
+  {
+    // From here no job starts (StartJob checks `ending` under mu_).
+    std::lock_guard lock(mu_);
+    stream.ending = true;
+    job_stop_ = true;
+  }
   if (!stop_.load()) {
     // The arms must not go on without graspd: hold them and end the job.
     if (job_running_.load()) HoldArms(ended_because);
     Note(ended_because);
   }
-  // The reader may still start a job until it is gone, so stop it first.
-  job_stop_ = true;
+  // Unblocks a blocked write and the reader.
   stream.context.TryCancel();
+  writer_done = true;
+  writer.join();
   reader.join();
   if (job_thread_.joinable()) job_thread_.join();
   (void)stream.rw->Finish();  // cancelled: releases the call

@@ -7,12 +7,16 @@
 // Safety: when graspd goes silent (no message for the heartbeat timeout it
 // announced) or the stream breaks, every arm is stopped and held, the running
 // job ends FAILED ("graspd went silent"), and the bridge reconnects; an
-// emergency stop stops every arm at once, ends the job and refuses new jobs
-// until the bridge restarts (latched). Thread-safe: Run on one thread,
-// status() and Stop() from any.
+// emergency stop stops every arm at once, ends the job, is acknowledged to
+// graspd (EmergencyStopAck) and refuses new jobs until the bridge restarts
+// (latched). Silence is watched on a thread that never writes, so a write
+// blocked on a stalled stream cannot hide it. A job that arrives once Stop()
+// was called or the stream is ending is refused, never started. Thread-safe:
+// Run on one thread, status() and Stop() from any.
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,10 +42,19 @@ struct BridgeStatus {
   std::string last_event;  // the latest thing worth telling an operator
 };
 
+// Test-only seams (tests/robot_bridge/bridge/bridge_session_test.cc forces
+// interleavings with them); production leaves them empty.
+struct BridgeSessionHooks {
+  // On the thread reading from graspd: a job arrived and is about to start.
+  std::function<void()> before_job_start;
+  // Before each message to graspd is written, on the writing thread.
+  std::function<void()> before_write;
+};
+
 class BridgeSession {
  public:
-  BridgeSession(CellConfig cell, std::vector<std::unique_ptr<BridgeArm>> arms,
-                GraspdLink link = {});
+  BridgeSession(CellConfig cell, std::vector<std::unique_ptr<BridgeArm>> arms, GraspdLink link = {},
+                BridgeSessionHooks hooks = {});
   ~BridgeSession();
 
   // Attach / serve / reconnect until Stop().
@@ -65,10 +78,13 @@ class BridgeSession {
   std::shared_ptr<grpc::ChannelCredentials> credentials_;
   grpc::ChannelArguments channel_args_;
   std::string token_;  // sent on every Attach; never logged
+  const BridgeSessionHooks hooks_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mu_;
   BridgeStatus status_;
   std::thread job_thread_;
+  // Set (under mu_) by Stop, holds and a stream's end; reset only by StartJob
+  // under mu_ after checking stop_ and the stream, so a stop is never undone.
   std::atomic<bool> job_stop_{false};
   std::atomic<bool> job_running_{false};
   std::string job_id_;

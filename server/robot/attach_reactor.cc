@@ -2,20 +2,24 @@
 
 #include "server/calls/request_id.h"
 #include "server/conversion/status_mapping.h"
+#include "server/security/robot_access.h"
+#include "server/security/robot_audit.h"
 
 namespace graspd::server {
 
-// The registry's handle on this stream; it outlives the reactor safely.
+// The registry's handle on this stream; it outlives the reactor safely. Under
+// mu_ it touches only the stream's writer (never the registry nor a Pick), so
+// it cannot take part in a lock-order cycle.
 class AttachReactor::Link : public RobotLink {
  public:
   explicit Link(AttachReactor* reactor) : reactor_(reactor) {}
-  void Send(v1::AttachResponse message) override {
+  bool Send(v1::AttachResponse message) override {
     std::lock_guard lock(mu_);
-    if (reactor_) reactor_->writer_.Send(std::move(message));
+    return reactor_ != nullptr && reactor_->writer_.Send(std::move(message));
   }
   void Close(ErrorCode code, const std::string& message) override {
     std::lock_guard lock(mu_);
-    if (reactor_) reactor_->End(grpc::Status(ToGrpcCode(code), message), message);
+    if (reactor_) reactor_->EndStream(grpc::Status(ToGrpcCode(code), message));
   }
   void Reset() {
     std::lock_guard lock(mu_);
@@ -31,10 +35,13 @@ AttachReactor::AttachReactor(ServiceContext& service, RobotRegistry& registry,
                              const RobotServiceConfig& config, grpc::CallbackServerContext* context)
     : registry_(registry),
       config_(config),
+      logger_(service.logger),
+      context_(context),
       log_(service.logger, "/graspd.v1.RobotService/Attach", RequestIdFor(*context),
            context->peer()),
       writer_(this),
       link_(std::make_shared<Link>(this)) {
+  registry_.AwaitAnnouncement(link_, std::chrono::milliseconds(config_.announce_timeout_ms));
   StartRead(&request_);
 }
 
@@ -52,6 +59,12 @@ void AttachReactor::Handle(const v1::AttachRequest& request) {
                               "announce: the first message must announce the cell"),
                  "no announcement");
     }
+    // Security (server/security): the token's robots, and the audit line of every attach.
+    const std::string& announced = request.announce().robot_name();
+    if (grpc::Status access = CheckRobotAccess(*context_, announced); !access.ok()) {
+      AuditRobotCall(logger_, *context_, "attach", announced, "", access);
+      return End(access, access.error_message());
+    }
     Result<std::uint64_t> generation = registry_.Attach(request.announce(), link_);
     if (!generation.ok()) {
       const Error& e = generation.error();
@@ -59,8 +72,10 @@ void AttachReactor::Handle(const v1::AttachRequest& request) {
       if (e.code == ErrorCode::kFailedPrecondition && e.field == "announce.robot_name") {
         status = grpc::Status(grpc::StatusCode::ALREADY_EXISTS, e.ToString());
       }
+      AuditRobotCall(logger_, *context_, "attach", announced, "", status);
       return End(status, e.ToString());
     }
+    AuditRobotCall(logger_, *context_, "attach", announced, "", grpc::Status::OK);
     robot_ = request.announce().robot_name();
     generation_ = *generation;
     log_.Add({"robot", robot_});
@@ -81,6 +96,9 @@ void AttachReactor::Handle(const v1::AttachRequest& request) {
       break;
     case v1::AttachRequest::kHeartbeat:
       break;
+    case v1::AttachRequest::kEmergencyStopAck:
+      registry_.AcknowledgeStop(robot_, generation_, request.emergency_stop_ack().stop_id());
+      break;
     case v1::AttachRequest::kAnnounce:
       End(grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                        "announce: the cell was already announced on this stream"),
@@ -94,9 +112,13 @@ void AttachReactor::Handle(const v1::AttachRequest& request) {
 }
 
 void AttachReactor::End(grpc::Status status, const std::string& reason) {
+  EndStream(std::move(status));
+  if (!robot_.empty()) registry_.Detach(robot_, generation_, reason);
+}
+
+void AttachReactor::EndStream(grpc::Status status) {
   std::call_once(ended_, [&] {
     ended_flag_ = true;
-    if (!robot_.empty()) registry_.Detach(robot_, generation_, reason);
     log_.Finish(status);
     writer_.FinishAfterWrites(std::move(status));
   });

@@ -1,8 +1,10 @@
 #pragma once
 // RobotService.Attach: one bridge's bidi stream. The first message must
-// announce the cell; the robot is then in the registry until the stream ends
+// announce the cell, within robot.announce_timeout_ms (else DEADLINE_EXCEEDED);
+// the robot is then in the registry until the stream ends
 // (bridge closed, cancelled, silent past the heartbeat timeout, or the server
-// shuts down), and its running job fails when it leaves. Reads are handled on
+// shuts down), and its running job fails when it leaves. The bridge
+// acknowledges emergency stops (RobotRegistry::AcknowledgeStop). Reads are handled on
 // gRPC's callback thread (they are small and must not wait behind planning
 // work); writes come from any thread through the registry's RobotLink.
 // Deletes itself when gRPC is done with it.
@@ -36,10 +38,16 @@ class AttachReactor : public grpc::ServerBidiReactor<v1::AttachRequest, v1::Atta
  private:
   class Link;
   void Handle(const v1::AttachRequest& request);
+  // Ends the stream and detaches the robot (on the reactor's own thread).
   void End(grpc::Status status, const std::string& reason);
+  // Ends the stream only: what the Link does, under its mutex, so it calls
+  // nothing outside the stream (the registry detaches the robot itself).
+  void EndStream(grpc::Status status);
 
   RobotRegistry& registry_;
   const RobotServiceConfig& config_;
+  StructuredLogger& logger_;              // the robot_audit lines
+  grpc::CallbackServerContext* context_;  // the caller's token (robot_access.h)
   CallLog log_;
   QueuedStreamWriter<AttachReactor, v1::AttachResponse> writer_;
   std::shared_ptr<Link> link_;

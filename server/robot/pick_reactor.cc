@@ -155,14 +155,14 @@ void PickReactor::PlanOnWorker() {
   // Without job_state_->mu: the registry may call the listener (which takes it)
   // from a thread that holds the Attach stream's lock, and StartJob takes that
   // lock to send the job: holding both in opposite orders deadlocked.
-  Result<std::string> job_id =
-      registry_.StartJob(request_->robot(), std::move(job),
-                         [state](const v1::JobProgress& p, bool terminal) {
-                           if (auto s = state.lock()) {
-                             std::lock_guard reactor_lock(s->mu);
-                             if (s->reactor) s->reactor->OnJobProgress(p, terminal);
-                           }
-                         });
+  Result<std::string> job_id = registry_.StartJob(request_->robot(), std::move(job),
+                                                  [state](const v1::JobProgress& p, bool terminal) {
+                                                    if (auto s = state.lock()) {
+                                                      std::lock_guard reactor_lock(s->mu);
+                                                      if (s->reactor)
+                                                        s->reactor->OnJobProgress(p, terminal);
+                                                    }
+                                                  });
   bool cancel_now = false;
   {
     std::lock_guard lock(job_state_->mu);

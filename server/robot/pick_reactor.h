@@ -36,13 +36,18 @@ class PickReactor : public grpc::ServerWriteReactor<v1::PickResponse> {
 
  private:
   // Shared with the job listener, which may outlive this reactor. `mu` also
-  // guards the job's progress through this call (planning, job_id, cancelled).
+  // guards the job's progress through this call (planning, starting, job_id,
+  // cancelled) and job_. Never held while calling the registry: the registry
+  // calls the listener, which takes it (a lock-order cycle with the Attach
+  // stream otherwise).
   struct JobState {
     std::mutex mu;
     PickReactor* reactor = nullptr;
     bool planning = false;
+    bool starting = false;  // StartJob in progress: a cancel waits for its job_id
     bool cancelled = false;
-    std::string job_id;
+    std::mutex id_mu;    // job_id's own lock (End reads it with or without mu); after mu
+    std::string job_id;  // written under mu and id_mu
   };
 
   MaybeError Validate();

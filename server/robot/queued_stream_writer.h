@@ -19,18 +19,20 @@ class QueuedStreamWriter {
  public:
   explicit QueuedStreamWriter(Reactor* reactor) : reactor_(reactor) {}
 
-  // Dropped once Finish was requested or a write failed.
-  void Send(Response response) {
+  // False when dropped: Finish was requested or a write failed. True = queued
+  // (not yet written: a later write failure drops it too).
+  bool Send(Response response) {
     const Response* next = nullptr;
     {
       std::lock_guard lock(mu_);
-      if (status_ || broken_) return;
+      if (status_ || broken_) return false;
       queue_.push_back(std::move(response));
-      if (writing_) return;
+      if (writing_) return true;
       writing_ = true;
       next = &queue_.front();
     }
     reactor_->StartWrite(next);
+    return true;
   }
 
   // Sends what is queued, then finishes with `status` (only the first call counts).

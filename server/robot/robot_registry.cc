@@ -49,8 +49,9 @@ bool IsTerminal(v1::PickStage stage, bool lift_only) {
 
 Result<std::uint64_t> RobotRegistry::Attach(const v1::CellAnnouncement& cell,
                                             std::shared_ptr<RobotLink> link) {
-  if (MaybeError e = ValidateCell(cell)) return *e;
   std::lock_guard lock(mu_);
+  unannounced_.erase(link.get());  // announced (the stream ends if it is refused)
+  if (MaybeError e = ValidateCell(cell)) return *e;
   if (robots_.count(cell.robot_name()) != 0) {
     return Error{ErrorCode::kFailedPrecondition, "announce.robot_name",
                  "robot '" + cell.robot_name() + "' is already attached"};
@@ -67,10 +68,17 @@ Result<std::uint64_t> RobotRegistry::Attach(const v1::CellAnnouncement& cell,
   return robot.generation;
 }
 
+void RobotRegistry::AwaitAnnouncement(const std::shared_ptr<RobotLink>& link,
+                                      std::chrono::milliseconds timeout) {
+  std::lock_guard lock(mu_);
+  unannounced_[link.get()] = {link, std::chrono::steady_clock::now() + timeout, timeout};
+}
+
 void RobotRegistry::Detach(const std::string& name, std::uint64_t generation,
                            const std::string& reason) {
   JobListener listener;
   v1::JobProgress failed;
+  std::vector<StopDone> stops;
   {
     std::lock_guard lock(mu_);
     auto it = robots_.find(name);
@@ -80,12 +88,26 @@ void RobotRegistry::Detach(const std::string& name, std::uint64_t generation,
       failed.set_job_id(it->second.job_id);
     }
     robots_.erase(it);
+    for (auto s = stops_.begin(); s != stops_.end();) {
+      if (s->second.robot == name && s->second.generation == generation) {
+        stops.push_back(std::move(s->second.done));
+        s = stops_.erase(s);
+      } else {
+        ++s;
+      }
+    }
   }
+  for (StopDone& done : stops) done(false, "the bridge detached before acknowledging: " + reason);
   if (listener) {
     failed.set_stage(v1::PICK_STAGE_FAILED);
     failed.set_message("bridge detached: " + reason);
     listener(failed, true);
   }
+}
+
+void RobotRegistry::DetachAll(const std::vector<std::pair<std::string, std::uint64_t>>& robots,
+                              const std::string& reason) {
+  for (const auto& [name, generation] : robots) Detach(name, generation, reason);
 }
 
 void RobotRegistry::NoteMessage(const std::string& name, std::uint64_t generation) {
@@ -157,9 +179,11 @@ Result<std::string> RobotRegistry::StartJob(const std::string& name, v1::PickJob
     job.set_job_id(robot.job_id);
     link = robot.link;
   }
+  if (before_job_send_) before_job_send_();
   v1::AttachResponse message;
   *message.mutable_job() = job;
-  link->Send(std::move(message));
+  // Dropped only when the stream is ending: its Detach fails the job.
+  (void)link->Send(std::move(message));
   return job.job_id();
 }
 
@@ -177,21 +201,57 @@ void RobotRegistry::CancelJob(const std::string& name, const std::string& job_id
   v1::AttachResponse message;
   message.mutable_cancel()->set_job_id(job_id);
   message.mutable_cancel()->set_reason(reason);
-  link->Send(std::move(message));
+  (void)link->Send(std::move(message));
 }
 
-bool RobotRegistry::EmergencyStop(const std::string& name, const std::string& reason) {
+MaybeError RobotRegistry::EmergencyStop(const std::string& name, const std::string& reason,
+                                        std::chrono::milliseconds ack_timeout, StopDone done) {
   std::shared_ptr<RobotLink> link;
+  std::uint64_t stop_id = 0;
   {
     std::lock_guard lock(mu_);
     auto it = robots_.find(name);
-    if (it == robots_.end()) return false;
+    if (it == robots_.end()) {
+      return Error{ErrorCode::kNotFound, "robot",
+                   "no robot named '" + name +
+                       "' is attached to this graspd (robot control runs as one replica: "
+                       "docs/operations.md)"};
+    }
     link = it->second.link;
+    stop_id = next_stop_id_++;
+    stops_[stop_id] = {name, it->second.generation, std::chrono::steady_clock::now() + ack_timeout,
+                       ack_timeout, std::move(done)};
   }
   v1::AttachResponse message;
   message.mutable_emergency_stop()->set_reason(reason);
-  link->Send(std::move(message));
-  return true;
+  message.mutable_emergency_stop()->set_stop_id(stop_id);
+  if (!link->Send(std::move(message))) {
+    StopDone dropped;
+    {
+      std::lock_guard lock(mu_);
+      auto it = stops_.find(stop_id);
+      if (it == stops_.end()) return std::nullopt;  // already answered (detached)
+      dropped = std::move(it->second.done);
+      stops_.erase(it);
+    }
+    dropped(false, "the stream to the bridge is ending: the stop could not be sent");
+  }
+  return std::nullopt;
+}
+
+void RobotRegistry::AcknowledgeStop(const std::string& name, std::uint64_t generation,
+                                    std::uint64_t stop_id) {
+  StopDone done;
+  {
+    std::lock_guard lock(mu_);
+    auto it = stops_.find(stop_id);
+    if (it == stops_.end() || it->second.robot != name || it->second.generation != generation) {
+      return;
+    }
+    done = std::move(it->second.done);
+    stops_.erase(it);
+  }
+  done(true, "");
 }
 
 std::vector<v1::RobotInfo> RobotRegistry::List() const {
@@ -210,29 +270,70 @@ std::vector<v1::RobotInfo> RobotRegistry::List() const {
 
 void RobotRegistry::Tick(std::chrono::milliseconds timeout) {
   std::vector<std::shared_ptr<RobotLink>> alive, silent;
+  std::vector<std::pair<std::shared_ptr<RobotLink>, std::chrono::milliseconds>> unannounced;
+  std::vector<std::pair<std::string, std::uint64_t>> silent_robots;
+  std::vector<std::pair<StopDone, std::chrono::milliseconds>> unacknowledged;
   v1::AttachResponse heartbeat;
   {
     std::lock_guard lock(mu_);
     heartbeat.mutable_heartbeat()->set_sequence(++heartbeat_sequence_);
     const auto now = std::chrono::steady_clock::now();
     for (auto& [name, robot] : robots_) {
-      (now - robot.last_message > timeout ? silent : alive).push_back(robot.link);
+      if (now - robot.last_message > timeout) {
+        silent.push_back(robot.link);
+        silent_robots.emplace_back(name, robot.generation);
+      } else {
+        alive.push_back(robot.link);
+      }
+    }
+    for (auto it = unannounced_.begin(); it != unannounced_.end();) {
+      std::shared_ptr<RobotLink> link = it->second.link.lock();
+      if (link == nullptr || now >= it->second.deadline) {
+        if (link != nullptr) unannounced.emplace_back(std::move(link), it->second.timeout);
+        it = unannounced_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    for (auto it = stops_.begin(); it != stops_.end();) {
+      if (now >= it->second.deadline) {
+        unacknowledged.emplace_back(std::move(it->second.done), it->second.timeout);
+        it = stops_.erase(it);
+      } else {
+        ++it;
+      }
     }
   }
-  for (auto& link : alive) link->Send(heartbeat);
-  for (auto& link : silent) {
+  for (auto& link : alive) (void)link->Send(heartbeat);
+  const std::string silence =
+      "the bridge sent nothing for " + std::to_string(timeout.count()) + " ms";
+  for (auto& link : silent) link->Close(ErrorCode::kDeadlineExceeded, silence);
+  DetachAll(silent_robots, silence);
+  for (auto& [link, waited] : unannounced) {
     link->Close(ErrorCode::kDeadlineExceeded,
-                "the bridge sent nothing for " + std::to_string(timeout.count()) + " ms");
+                "robot.announce_timeout_ms: the stream announced no cell within " +
+                    std::to_string(waited.count()) + " ms");
+  }
+  for (auto& [done, waited] : unacknowledged) {
+    done(false,
+         "robot.emergency_stop_ack_timeout_ms: the bridge did not acknowledge the stop "
+         "within " +
+             std::to_string(waited.count()) + " ms");
   }
 }
 
 void RobotRegistry::CloseAll(const std::string& reason) {
   std::vector<std::shared_ptr<RobotLink>> links;
+  std::vector<std::pair<std::string, std::uint64_t>> robots;
   {
     std::lock_guard lock(mu_);
-    for (auto& [name, robot] : robots_) links.push_back(robot.link);
+    for (auto& [name, robot] : robots_) {
+      links.push_back(robot.link);
+      robots.emplace_back(name, robot.generation);
+    }
   }
   for (auto& link : links) link->Close(ErrorCode::kFailedPrecondition, reason);
+  DetachAll(robots, reason);
 }
 
 std::size_t RobotRegistry::size() const {

@@ -1,12 +1,17 @@
 #include "server/robot/robot_service.h"
 
+#include "server/conversion/status_mapping.h"
 #include "server/robot/attach_reactor.h"
 #include "server/robot/pick_reactor.h"
+#include "server/security/robot_access.h"
+#include "server/security/robot_audit.h"
 
 namespace graspd::server {
 
 RobotServiceImpl::RobotServiceImpl(ServiceContext& context, RobotServiceConfig config)
-    : context_(context), config_(config), registry_(config.max_robots) {
+    : context_(context),
+      config_(config),
+      registry_(config.max_robots, context.hooks.before_job_send) {
   heartbeats_ = std::thread([this] { HeartbeatLoop(); });
 }
 
@@ -61,14 +66,35 @@ grpc::ServerUnaryReactor* RobotServiceImpl::EmergencyStop(grpc::CallbackServerCo
     reactor->Finish(grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "robot: is empty"));
     return reactor;
   }
-  const std::string reason = request->reason().empty() ? "emergency stop" : request->reason();
-  if (!registry_.EmergencyStop(request->robot(), reason)) {
-    reactor->Finish(grpc::Status(grpc::StatusCode::NOT_FOUND,
-                                 "robot: no robot named '" + request->robot() + "' is attached"));
+  // Security (server/security): the token's robots, and the audit line of every stop.
+  const auto audit = [&](const grpc::Status& outcome) {
+    AuditRobotCall(context_.logger, *context, "emergency_stop", request->robot(), "", outcome);
+  };
+  if (grpc::Status access = CheckRobotAccess(*context, request->robot()); !access.ok()) {
+    audit(access);
+    reactor->Finish(access);
     return reactor;
   }
-  response->set_delivered(true);
-  reactor->Finish(grpc::Status::OK);
+  const std::string reason = request->reason().empty() ? "emergency stop" : request->reason();
+  // Answered once the bridge acknowledges, or not (the ack timeout passed, or
+  // its stream ended first), on whichever thread learns it.
+  MaybeError not_found = registry_.EmergencyStop(
+      request->robot(), reason, std::chrono::milliseconds(config_.emergency_stop_ack_timeout_ms),
+      [this, context, request, reactor, response](bool delivered, const std::string& why) {
+        response->set_delivered(delivered);
+        response->set_reason(why);
+        // The audit line's outcome says whether the stop reached the bridge.
+        AuditRobotCall(context_.logger, *context, "emergency_stop", request->robot(), "",
+                       delivered
+                           ? grpc::Status::OK
+                           : grpc::Status(grpc::StatusCode::UNAVAILABLE, "not delivered: " + why));
+        reactor->Finish(grpc::Status::OK);
+      });
+  if (not_found) {
+    const grpc::Status status = ToGrpcStatus(*not_found);
+    audit(status);
+    reactor->Finish(status);
+  }
   return reactor;
 }
 

@@ -15,6 +15,9 @@ if(TARGET graspd AND TARGET graspctl AND TARGET graspd-bridge)
   set_tests_properties(e2e_robot_demo_test PROPERTIES TIMEOUT 180)
 endif()
 
+# BridgeSession's races (forced with its hooks) and the emergency stop's acknowledgement.
+graspd_test(bridge_session_test SOURCES bridge_session_test.cc DEPS graspd_bridge_cell_fixture)
+
 # TLS, mutual TLS and the bridge token towards graspd.
 graspd_test(bridge_graspd_link_test SOURCES graspd_link_test.cc
             DEPS graspd_bridge_app graspd_test_certificates)

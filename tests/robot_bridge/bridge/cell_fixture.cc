@@ -29,7 +29,8 @@ std::vector<SimArmSpec> FacingArms() {
   return {{"left", BaseAt(-0.5, 0.0, M_PI)}, {"right", BaseAt(0.5, 0.0, 0.0)}};
 }
 
-SimulatedCell::SimulatedCell(std::vector<SimArmSpec> arms, void (*tune)(CellConfig&)) {
+SimulatedCell::SimulatedCell(std::vector<SimArmSpec> arms, void (*tune)(CellConfig&),
+                             BridgeSessionHooks hooks) {
   server::ServerConfig config = server::testing::TestConfig();
   config.robot.heartbeat_period_ms = 50;
   config.robot.heartbeat_timeout_ms = 500;
@@ -78,15 +79,20 @@ SimulatedCell::SimulatedCell(std::vector<SimArmSpec> arms, void (*tune)(CellConf
     GRASPD_CHECK_MSG(bridge_arm.ok(), "cannot make the bridge arm");
     bridge_arms.push_back(std::move(bridge_arm).value());
   }
-  bridge_ = std::make_unique<BridgeSession>(cell_, std::move(bridge_arms));
+  bridge_ = std::make_unique<BridgeSession>(cell_, std::move(bridge_arms), GraspdLink{},
+                                            std::move(hooks));
   bridge_thread_ = std::thread([this] { bridge_->Run(); });
 }
 
 SimulatedCell::~SimulatedCell() {
-  bridge_->Stop();
-  bridge_thread_.join();
+  StopBridge();
   bridge_.reset();
   server_.reset();
+}
+
+void SimulatedCell::StopBridge() {
+  bridge_->Stop();
+  if (bridge_thread_.joinable()) bridge_thread_.join();
 }
 
 bool SimulatedCell::WaitAttached() {

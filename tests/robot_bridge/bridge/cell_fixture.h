@@ -35,7 +35,7 @@ std::vector<SimArmSpec> FacingArms();
 class SimulatedCell {
  public:
   explicit SimulatedCell(std::vector<SimArmSpec> arms = FacingArms(),
-                         void (*tune)(CellConfig&) = nullptr);
+                         void (*tune)(CellConfig&) = nullptr, BridgeSessionHooks hooks = {});
   ~SimulatedCell();
 
   // Blocks until graspd lists the robot (true) or 10 s pass.
@@ -45,6 +45,8 @@ class SimulatedCell {
                     const std::optional<Pose>& place_W = std::nullopt);
   // Stops graspd (the bridge keeps running and retries).
   void StopServer() { server_.reset(); }
+  // Stops the bridge and waits until its Run returned (its job thread joined).
+  void StopBridge();
 
   server::testing::TestServer& server() { return *server_; }
   ur::UrControllerSim& ur(std::size_t i) { return *ur_[i]; }
