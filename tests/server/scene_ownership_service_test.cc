@@ -103,6 +103,9 @@ TEST_F(SceneOwnershipServiceTest, AnotherClientGetsNotFoundForPlanAndDelete) {
   v1::DeleteSceneResponse deleted;
   EXPECT_EQ(Delete(server_, kOperatorToken, "cell-a", &deleted).error_code(),
             grpc::StatusCode::NOT_FOUND);
+  // Roles still decide who may delete at all: a bridge's token may not.
+  EXPECT_EQ(Delete(server_, kBridgeToken, "cell-a", &deleted).error_code(),
+            grpc::StatusCode::PERMISSION_DENIED);
   // The owner still has it.
   EXPECT_NE(Plan(server_, kPlannerToken, "cell-a").error_code(), grpc::StatusCode::NOT_FOUND);
   EXPECT_EQ(server_.server().scenes().scene_count(), 1u);
