@@ -3,6 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/local_address.h"
+#include "core/common/secret_file.h"
+
 namespace graspd::client {
 namespace {
 
@@ -42,10 +45,22 @@ ChannelCredentialsResult MakeChannelCredentials(const ClientTlsOptions& tls) {
     if (result.error.empty()) {
       result.error = ReadPem(tls.key_file, "key_file", &options.pem_private_key);
     }
+    if (result.error.empty()) {
+      if (std::optional<std::string> problem = SecretFileProblem(tls.key_file)) {
+        result.error = "key_file: " + *problem;
+      }
+    }
     if (!result.error.empty()) return result;
   }
   result.credentials = grpc::SslCredentials(options);
   return result;
+}
+
+std::string TokenTransportProblem(const std::string& address, const ClientTlsOptions& tls,
+                                  const std::string& token) {
+  if (token.empty() || tls.enabled || IsLocalAddress(address)) return "";
+  return "would be sent in plaintext to '" + address +
+         "': use TLS (graspd with tls.cert_file) or a loopback or unix: address";
 }
 
 void AddBearerToken(grpc::ClientContext& context, const std::string& token) {

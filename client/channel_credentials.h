@@ -23,9 +23,17 @@ struct ChannelCredentialsResult {
   std::string error;
 };
 
-// Reads the PEM files now; an unreadable or empty file, or a cert_file without
-// a key_file (or the reverse), is an error naming the member.
+// Reads the PEM files now; an unreadable or empty file, a key_file open to
+// group or others (core/common/secret_file.h), or a cert_file without a
+// key_file (or the reverse), is an error naming the member.
 ChannelCredentialsResult MakeChannelCredentials(const ClientTlsOptions& tls);
+
+// Why `token` must not be sent to `address` over these settings, or "": a
+// token on a plaintext channel to an address that is not loopback or a unix
+// socket (core/common/local_address.h) could be read by anyone on the path.
+// The message has no subject; callers prefix the flag or key that set the token.
+std::string TokenTransportProblem(const std::string& address, const ClientTlsOptions& tls,
+                                  const std::string& token);
 
 // Adds "authorization: Bearer <token>"; nothing for an empty token.
 void AddBearerToken(grpc::ClientContext& context, const std::string& token);

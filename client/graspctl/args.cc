@@ -44,7 +44,7 @@ ParseOutcome ParseGraspctlArgs(int argc, const char* const* argv) {
     if (cmd.finish) problem = cmd.finish();
     break;
   }
-  if (problem.empty()) problem = FinishConnectionArgs(a.connection);
+  if (problem.empty()) problem = FinishConnectionArgs(a.connection, a.server);
   if (!problem.empty()) {
     outcome.exit_code = 2;
     outcome.message = problem;

@@ -10,6 +10,7 @@
 
 #include "client/channel_credentials.h"
 #include "client/graspctl/command.h"
+#include "core/common/secret_file.h"
 
 namespace graspd::graspctl {
 namespace {
@@ -36,7 +37,7 @@ void AddConnectionFlags(CLI::App& app, ConnectionArgs& args) {
                  "file holding the bearer token (else env GRASPD_TOKEN)");
 }
 
-std::string FinishConnectionArgs(ConnectionArgs& args) {
+std::string FinishConnectionArgs(ConnectionArgs& args, const std::string& server) {
   client::ClientTlsOptions& tls = args.tls;
   if (!tls.ca_file.empty() || !tls.cert_file.empty() || !tls.key_file.empty() ||
       !tls.server_name.empty()) {
@@ -58,12 +59,20 @@ std::string FinishConnectionArgs(ConnectionArgs& args) {
   if (!args.token_file.empty()) {
     std::ifstream in(args.token_file, std::ios::binary);
     if (!in) return UsageError("--token-file: cannot read '" + args.token_file + "'");
+    if (std::optional<std::string> problem = SecretFileProblem(args.token_file)) {
+      return UsageError("--token-file: " + *problem);
+    }
     std::ostringstream text;
     text << in.rdbuf();
     args.token = Trimmed(text.str());
     if (args.token.empty()) return UsageError("--token-file: '" + args.token_file + "' is empty");
   } else if (const char* env = std::getenv("GRASPD_TOKEN"); env != nullptr) {
     args.token = Trimmed(env);
+  }
+  const std::string problem = client::TokenTransportProblem(server, tls, args.token);
+  if (!problem.empty()) {
+    return UsageError(std::string(args.token_file.empty() ? "GRASPD_TOKEN" : "--token-file") +
+                      ": the token " + problem + " (--tls / --tls-ca)");
   }
   return "";
 }

@@ -27,8 +27,10 @@ struct ConnectionArgs {
 void AddConnectionFlags(CLI::App& app, ConnectionArgs& args);
 
 // After parsing: any --tls-* turns TLS on; reads the token file (else
-// GRASPD_TOKEN); checks the TLS files can be read. "" or a usage error naming the flag.
-std::string FinishConnectionArgs(ConnectionArgs& args);
+// GRASPD_TOKEN); checks the TLS files can be read and the key and token files
+// are not open to other users; refuses a token without TLS to a `server` that is
+// not loopback or a unix socket. "" or a usage error naming the flag.
+std::string FinishConnectionArgs(ConnectionArgs& args, const std::string& server);
 
 // Copies TLS settings and the token into `options`.
 void ApplyConnection(const ConnectionArgs& args, client::ClientOptions& options);

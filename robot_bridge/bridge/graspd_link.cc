@@ -3,6 +3,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/common/local_address.h"
+#include "core/common/secret_file.h"
+
 namespace graspd::bridge {
 namespace {
 
@@ -39,6 +42,9 @@ Result<GraspdLink> LoadGraspdLink(const CellConfig& cell) {
       if (!cert.ok()) return cert.error();
       Result<std::string> key = ReadPem(tls.key_file, "graspd_tls.key_file");
       if (!key.ok()) return key.error();
+      if (std::optional<std::string> problem = SecretFileProblem(tls.key_file)) {
+        return InvalidArgument("graspd_tls.key_file", *problem);
+      }
       options.pem_cert_chain = std::move(cert).value();
       options.pem_private_key = std::move(key).value();
     }
@@ -48,6 +54,15 @@ Result<GraspdLink> LoadGraspdLink(const CellConfig& cell) {
   if (!cell.graspd_token_file.empty()) {
     Result<std::string> text = ReadWhole(cell.graspd_token_file, "graspd_token_file");
     if (!text.ok()) return text.error();
+    if (std::optional<std::string> problem = SecretFileProblem(cell.graspd_token_file)) {
+      return InvalidArgument("graspd_token_file", *problem);
+    }
+    if (!tls.enabled() && !IsLocalAddress(cell.graspd_address)) {
+      return InvalidArgument("graspd_token_file",
+                             "the token would be sent in plaintext to '" + cell.graspd_address +
+                                 "': set graspd_tls (graspd with tls.cert_file) or reach graspd "
+                                 "on a loopback or unix: address");
+    }
     const auto begin = text->find_first_not_of(" \t\r\n");
     const auto end = text->find_last_not_of(" \t\r\n");
     if (begin == std::string::npos) {
@@ -60,6 +75,9 @@ Result<GraspdLink> LoadGraspdLink(const CellConfig& cell) {
 
 grpc::ChannelArguments LinkChannelArguments(const GraspdLink& link) {
   grpc::ChannelArguments args;
+  // graspd binds a connection to the first token on it: never share this
+  // channel's connection with another channel (another token) in the process.
+  if (!link.token.empty()) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
   if (link.credentials != nullptr && !link.server_name.empty()) {
     args.SetSslTargetNameOverride(link.server_name);
   }

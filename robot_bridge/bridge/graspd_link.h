@@ -22,7 +22,10 @@ struct GraspdLink {
 };
 
 // INVALID_ARGUMENT naming the key ("graspd_tls.ca_file", "graspd_token_file")
-// for a file that cannot be read, is not PEM, or (the token) is empty.
+// for a file that cannot be read, is not PEM, or (the token) is empty; for a
+// key or token file open to group or others (core/common/secret_file.h); and
+// for a token without graspd_tls to a graspd_address that is not loopback or
+// a unix socket (the token would cross the network in plaintext).
 Result<GraspdLink> LoadGraspdLink(const CellConfig& cell);
 
 // Channel arguments for the link (the TLS name override).

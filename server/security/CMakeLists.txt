@@ -6,6 +6,7 @@ find_package(OpenSSL REQUIRED)
 
 graspd_library(graspd_server_security
   SOURCES client_identity.cc token_file.cc method_access.cc token_authorizer.cc server_tls.cc
-          server_credentials.cc
-  PUBLIC_DEPS gRPC::grpc++ graspd_core_common graspd_server_config
+          server_credentials.cc listen_exposure.cc robot_access.cc robot_audit.cc
+  PUBLIC_DEPS gRPC::grpc++ graspd_core_common graspd_server_config graspd_server_logging
+              graspd_proto
   PRIVATE_DEPS yaml-cpp OpenSSL::Crypto)

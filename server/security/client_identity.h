@@ -13,6 +13,10 @@ namespace graspd::server {
 // Auth-context property holding the name of the client whose token a call
 // carried (set by the token check; absent when no tokens file is configured).
 inline constexpr char kClientNameProperty[] = "graspd.client_name";
+// Set ("true") when the token's entry lists its robots; then one kClientRobotProperty
+// value per robot it may use (server/security/robot_access.h).
+inline constexpr char kClientRobotsLimitedProperty[] = "graspd.client_robots_limited";
+inline constexpr char kClientRobotProperty[] = "graspd.client_robot";
 
 // The token's client name when present, else the peer's address without the
 // port: "ipv4:127.0.0.1:5555" -> "127.0.0.1", "ipv6:[::1]:5555" -> "::1",

@@ -2,12 +2,15 @@
 
 #include <grpc/grpc_security.h>
 
+#include <mutex>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 
 #include "core/common/check.h"
 #include "server/security/client_identity.h"
+#include "server/security/method_access.h"
 #include "server/security/server_tls.h"
 #include "server/security/token_authorizer.h"
 
@@ -30,12 +33,35 @@ grpc_status_code StatusFor(AuthVerdict verdict) {
   return GRPC_STATUS_UNAUTHENTICATED;
 }
 
+// The processor's state: the token table, and the lock that makes "bind this
+// connection to its first client" atomic when calls on it are checked at once.
+struct ProcessorState {
+  explicit ProcessorState(std::vector<ClientToken> clients) : authorizer(std::move(clients)) {}
+  const TokenAuthorizer authorizer;
+  std::mutex bind_mu;
+};
+
+// The client name already bound to the connection whose auth context this is.
+std::optional<std::string> BoundClient(const grpc_auth_context* context) {
+  grpc_auth_property_iterator it =
+      grpc_auth_context_find_properties_by_name(context, kClientNameProperty);
+  const grpc_auth_property* property = grpc_auth_property_iterator_next(&it);
+  if (property == nullptr) return std::nullopt;
+  return std::string(property->value, property->value_length);
+}
+
 // grpc_auth_metadata_processor.process: runs on the transport for each call's
 // initial metadata (":path" included); a non-OK status ends the call before
 // the server creates a handler for it. Non-blocking, so it answers inline.
-void ProcessMetadata(void* state, grpc_auth_context* context, const grpc_metadata* md,
+//
+// gRPC 1.51 hands every call of a connection the connection's one auth context,
+// so what is added here is seen by all later calls on it. The first call with a
+// valid token therefore binds the connection to that client (its name and
+// robots); a later call with another client's token on the same connection is
+// refused, or it would act under the first client's identity.
+void ProcessMetadata(void* state_ptr, grpc_auth_context* context, const grpc_metadata* md,
                      std::size_t num_md, grpc_process_auth_metadata_done_cb done, void* user_data) {
-  const auto& authorizer = *static_cast<const TokenAuthorizer*>(state);
+  auto& state = *static_cast<ProcessorState*>(state_ptr);
   std::string_view path;
   std::optional<std::string_view> authorization;
   const grpc_metadata* authorization_md = nullptr;
@@ -48,21 +74,37 @@ void ProcessMetadata(void* state, grpc_auth_context* context, const grpc_metadat
       authorization_md = &md[i];
     }
   }
-  const AuthDecision decision = authorizer.Check(path, authorization);
+  const AuthDecision decision = state.authorizer.Check(path, authorization);
   if (decision.verdict != AuthVerdict::kAllowed) {
     done(user_data, nullptr, 0, nullptr, 0, StatusFor(decision.verdict), decision.message.c_str());
     return;
   }
   if (!decision.client_name.empty()) {
-    grpc_auth_context_add_property(context, kClientNameProperty, decision.client_name.data(),
-                                   decision.client_name.size());
+    std::lock_guard lock(state.bind_mu);
+    const std::optional<std::string> bound = BoundClient(context);
+    if (!bound.has_value()) {
+      grpc_auth_context_add_property(context, kClientNameProperty, decision.client_name.data(),
+                                     decision.client_name.size());
+      if (decision.robots.has_value()) {
+        // robot_access.h reads these: the marker says "limited", then one value per robot.
+        grpc_auth_context_add_cstring_property(context, kClientRobotsLimitedProperty, "true");
+        for (const std::string& robot : *decision.robots) {
+          grpc_auth_context_add_property(context, kClientRobotProperty, robot.data(), robot.size());
+        }
+      }
+    } else if (*bound != decision.client_name && AccessFor(path) != MethodAccess::kPublic) {
+      done(user_data, nullptr, 0, nullptr, 0, GRPC_STATUS_UNAUTHENTICATED,
+           "this connection already carries another client's token: use one connection per "
+           "token");
+      return;
+    }
   }
   // Consumed: handlers (and their logs) never see the token.
   done(user_data, authorization_md, authorization_md == nullptr ? 0 : 1, nullptr, 0, GRPC_STATUS_OK,
        nullptr);
 }
 
-void DestroyAuthorizer(void* state) { delete static_cast<const TokenAuthorizer*>(state); }
+void DestroyState(void* state) { delete static_cast<ProcessorState*>(state); }
 
 // Plaintext or TLS core credentials with the token processor attached.
 class TokenCheckedServerCredentials final : public grpc::ServerCredentials {
@@ -89,8 +131,8 @@ class TokenCheckedServerCredentials final : public grpc::ServerCredentials {
       creds = grpc_insecure_server_credentials_create();
     }
     // The processor owns its copy of the table; gRPC destroys it with the credentials.
-    grpc_auth_metadata_processor processor{&ProcessMetadata, &DestroyAuthorizer,
-                                           new TokenAuthorizer(clients_)};
+    grpc_auth_metadata_processor processor{&ProcessMetadata, &DestroyState,
+                                           new ProcessorState(clients_)};
     grpc_server_credentials_set_auth_metadata_processor(creds, processor);
     const int port = grpc_server_add_http2_port(server, addr.c_str(), creds);
     grpc_server_credentials_release(creds);

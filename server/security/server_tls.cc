@@ -10,6 +10,8 @@
 #include <memory>
 #include <sstream>
 
+#include "core/common/secret_file.h"
+
 namespace graspd::server {
 namespace {
 
@@ -58,6 +60,9 @@ Result<ServerTlsMaterial> LoadChecked(const TlsServerConfig& config) {
   }
   Result<std::string> key = ReadFile(config.key_file, "tls.key_file");
   if (!key.ok()) return key.error();
+  if (std::optional<std::string> problem = SecretFileProblem(config.key_file)) {
+    return InvalidArgument("tls.key_file", *problem);
+  }
   material.private_key = std::move(key).value();
   BioPtr key_bio = MemoryBio(material.private_key);
   const KeyPtr private_key(PEM_read_bio_PrivateKey(key_bio.get(), nullptr, nullptr, nullptr));

@@ -45,7 +45,10 @@ AuthDecision TokenAuthorizer::Check(std::string_view method_path,
     client = Find(authorization->substr(kBearerPrefix.size()));
   }
   AuthDecision decision;
-  if (client != nullptr) decision.client_name = client->name;
+  if (client != nullptr) {
+    decision.client_name = client->name;
+    decision.robots = client->robots;
+  }
   if (access == MethodAccess::kPublic) {
     decision.verdict = AuthVerdict::kAllowed;
     return decision;

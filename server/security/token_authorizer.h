@@ -26,6 +26,8 @@ struct AuthDecision {
   AuthVerdict verdict = AuthVerdict::kUnauthenticated;
   std::string message;      // for the caller; never contains the token
   std::string client_name;  // the token's client when it was valid, else ""
+  // The valid token's robots (token_file.h ClientToken::robots); nullopt = every robot.
+  std::optional<std::vector<std::string>> robots;
 };
 
 class TokenAuthorizer {

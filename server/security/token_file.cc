@@ -2,9 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include "core/common/secret_file.h"
 
 namespace graspd::server {
 namespace {
@@ -26,12 +29,36 @@ Result<std::string> RequiredString(const YAML::Node& entry, const std::string& k
   return value.Scalar();
 }
 
+// `robots`: absent = every robot; else a non-empty list of unique names.
+Result<std::optional<std::vector<std::string>>> ParseRobots(const YAML::Node& entry,
+                                                            const std::string& field) {
+  const YAML::Node list = entry["robots"];
+  if (!list) return std::optional<std::vector<std::string>>();
+  if (!list.IsSequence() || list.size() == 0) {
+    return InvalidArgument(field,
+                           "expected a non-empty list of robot names (omit the key for "
+                           "every robot)");
+  }
+  std::vector<std::string> robots;
+  for (const YAML::Node& robot : list) {
+    if (!robot.IsScalar() || robot.Scalar().empty()) {
+      return InvalidArgument(field, "expected robot names");
+    }
+    if (std::find(robots.begin(), robots.end(), robot.Scalar()) != robots.end()) {
+      return InvalidArgument(field, "robot '" + robot.Scalar() + "' listed twice");
+    }
+    robots.push_back(robot.Scalar());
+  }
+  return std::optional<std::vector<std::string>>(std::move(robots));
+}
+
 Result<ClientToken> ParseEntry(const YAML::Node& entry, const std::string& where) {
   if (!entry.IsMap()) return InvalidArgument(where, "expected a mapping with name, token, roles");
   for (const auto& kv : entry) {
     const std::string key = kv.first.Scalar();
-    if (key != "name" && key != "token" && key != "roles") {
-      return InvalidArgument(where + "." + key, "unknown key (expected name, token, roles)");
+    if (key != "name" && key != "token" && key != "roles" && key != "robots") {
+      return InvalidArgument(where + "." + key,
+                             "unknown key (expected name, token, roles, robots)");
     }
   }
   ClientToken client;
@@ -62,6 +89,9 @@ Result<ClientToken> ParseEntry(const YAML::Node& entry, const std::string& where
     }
     client.roles.push_back(*role);
   }
+  Result<std::optional<std::vector<std::string>>> robots = ParseRobots(entry, where + ".robots");
+  if (!robots.ok()) return robots.error();
+  client.robots = std::move(robots).value();
   return client;
 }
 
@@ -116,6 +146,9 @@ Result<std::vector<ClientToken>> ParseTokenFile(const std::string& yaml_text,
 Result<std::vector<ClientToken>> LoadTokenFile(const std::string& path, const std::string& source) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return InvalidArgument(source, "cannot read '" + path + "'");
+  if (std::optional<std::string> problem = SecretFileProblem(path)) {
+    return InvalidArgument(source, *problem);
+  }
   std::ostringstream text;
   text << in.rdbuf();
   return ParseTokenFile(text.str(), source);

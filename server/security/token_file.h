@@ -6,12 +6,14 @@
 //     - name: cell-1-bridge          # the client's name (logs, per-client limits)
 //       token: "7f3c...at least 16 characters"
 //       roles: [bridge]              # planner, operator, bridge (method_access.h)
+//       robots: [cell-1]             # optional: the robots it may announce / pick / stop
 //
 // Errors are INVALID_ARGUMENT naming the entry, e.g.
 // "auth.tokens_file: tokens[2].roles: unknown role 'x'". Names and tokens must be
 // unique; a token shorter than kMinTokenLength is refused. Tokens never appear
 // in an error message. Plain value types; no thread-safety concerns.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ struct ClientToken {
   std::string name;
   std::string token;
   std::vector<Role> roles;  // at least one, no repeats
+  // The robots this client may announce (bridge), pick with (operator) and
+  // emergency-stop; nullopt (no `robots` key) = every robot. Never empty.
+  std::optional<std::vector<std::string>> robots;
 };
 
 // Parses the file's YAML text; `source` ("auth.tokens_file") prefixes every error's field.

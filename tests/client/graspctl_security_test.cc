@@ -1,5 +1,7 @@
 // graspctl's TLS and token flags against a real in-process graspd that
 // requires TLS (or mutual TLS) and tokens.
+#include <sys/stat.h>
+
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -108,6 +110,54 @@ TEST_F(GraspctlSecurityTest, FlagsImplyTlsAndBadFilesAreUsageErrors) {
   EXPECT_NE(err.find("--token-file: cannot read"), std::string::npos) << err;
   EXPECT_EQ(RunWords({"--token-file", certs_.WriteFile("empty", "\n"), "health"}, &out, &err), 2);
   EXPECT_NE(err.find("is empty"), std::string::npos) << err;
+}
+
+TEST_F(GraspctlSecurityTest, TokenIsNeverSentInPlaintextToTheNetwork) {
+  std::string out, err;
+  const std::string token = TokenFile(st::kPlannerToken);
+  EXPECT_EQ(RunWords({"--server", "graspd.example.internal:50051", "--token-file", token, "health"},
+                     &out, &err),
+            2);
+  EXPECT_NE(err.find("--token-file: the token would be sent in plaintext to "
+                     "'graspd.example.internal:50051'"),
+            std::string::npos)
+      << err;
+  setenv("GRASPD_TOKEN", st::kPlannerToken, 1);
+  EXPECT_EQ(RunWords({"--server", "10.1.2.3:50051", "health"}, &out, &err), 2);
+  EXPECT_NE(err.find("GRASPD_TOKEN: the token would be sent in plaintext to '10.1.2.3:50051'"),
+            std::string::npos)
+      << err;
+  unsetenv("GRASPD_TOKEN");
+  // TLS, loopback and unix sockets are fine (parsing only: nothing listens there).
+  for (const std::vector<std::string>& words :
+       {std::vector<std::string>{"--server", "graspd.example.internal:50051", "--tls-ca",
+                                 certs_.ca_cert(), "--token-file", token, "health"},
+        std::vector<std::string>{"--server", "127.0.0.1:50051", "--token-file", token, "health"},
+        std::vector<std::string>{"--server", "unix:/run/graspd.sock", "--token-file", token,
+                                 "health"}}) {
+    std::vector<const char*> argv = {"graspctl"};
+    for (const std::string& w : words) argv.push_back(w.c_str());
+    ParseOutcome parsed = ParseGraspctlArgs(static_cast<int>(argv.size()), argv.data());
+    EXPECT_TRUE(parsed.args.has_value()) << words[1] << ": " << parsed.message;
+  }
+}
+
+TEST_F(GraspctlSecurityTest, KeyAndTokenFilesOpenToOtherUsersAreUsageErrors) {
+  std::string out, err;
+  const std::string token = TokenFile(st::kPlannerToken);
+  ASSERT_EQ(::chmod(token.c_str(), 0644), 0);
+  EXPECT_EQ(RunWords({"--token-file", token, "health"}, &out, &err), 2);
+  EXPECT_NE(err.find("--token-file: '" + token +
+                     "' is open to group or others (mode 0644); chmod 600 it"),
+            std::string::npos)
+      << err;
+  const std::string key = certs_.client_key();
+  ASSERT_EQ(::chmod(key.c_str(), 0644), 0);
+  EXPECT_EQ(RunWords({"--tls-cert", certs_.client_cert(), "--tls-key", key, "health"}, &out, &err),
+            2);
+  EXPECT_NE(err.find("--tls-key: '" + key + "' is open to group or others (mode 0644)"),
+            std::string::npos)
+      << err;
 }
 
 }  // namespace

@@ -25,7 +25,10 @@ CommandLineOutcome Parse(const std::vector<std::string>& args) {
 
 TEST(ServerConfigTest, DefaultsAreDocumentedValuesAndValid) {
   ServerConfig c;
-  EXPECT_EQ(c.listen_address, "0.0.0.0:50051");
+  // Loopback: robot control is never offered to the network by default.
+  EXPECT_EQ(c.listen_address, "127.0.0.1:50051");
+  EXPECT_TRUE(c.robot.enabled);
+  EXPECT_FALSE(c.insecure_robot_control);
   EXPECT_EQ(c.queue_capacity, 16);
   EXPECT_EQ(c.max_message_bytes, 64 << 20);
   EXPECT_EQ(c.upload_chunk_max_bytes, 1 << 20);
@@ -151,7 +154,7 @@ TEST(ServerConfigTest, HelpDocumentsEveryKeyWithItsDefault) {
     EXPECT_NE(out.message.find(std::string("[yaml: ") + f.key + "]"), std::string::npos) << f.key;
   }
   EXPECT_NE(out.message.find("--config"), std::string::npos);
-  EXPECT_NE(out.message.find("0.0.0.0:50051"), std::string::npos);
+  EXPECT_NE(out.message.find("127.0.0.1:50051"), std::string::npos);
 }
 
 TEST(ServerConfigTest, ValidationNamesTheKey) {

@@ -64,9 +64,14 @@ TestCertificates::~TestCertificates() {
 
 std::string TestCertificates::WriteFile(const std::string& name, const std::string& content) const {
   const std::string path = dir_ + "/" + name;
-  std::ofstream out(path, std::ios::binary);
-  out << content;
-  if (!out) throw std::runtime_error("cannot write " + path);
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << content;
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+  // graspd, graspctl and the bridge refuse secret files others can read.
+  std::filesystem::permissions(
+      path, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   return path;
 }
 

@@ -27,7 +27,7 @@ class TestCertificates {
   std::string rogue_client_cert() const { return dir_ + "/rogue_client.pem"; }
   std::string rogue_client_key() const { return dir_ + "/rogue_client.key"; }
 
-  // Writes `content` to dir()/name and returns the path.
+  // Writes `content` to dir()/name, mode 0600 (secret files must be), and returns the path.
   std::string WriteFile(const std::string& name, const std::string& content) const;
 
  private:

@@ -1,6 +1,8 @@
 // The cell file's graspd_tls / graspd_token_file keys and the link they make.
 #include "robot_bridge/bridge/graspd_link.h"
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/test_certificates.h"
@@ -70,6 +72,47 @@ TEST(GraspdLinkTest, FilesAreReadAndCheckedNamingTheirKey) {
   EXPECT_EQ(LoadGraspdLink(bad).error().field, "graspd_token_file");
   bad.graspd_token_file = certs.dir() + "/none";
   EXPECT_EQ(LoadGraspdLink(bad).error().field, "graspd_token_file");
+}
+
+TEST(GraspdLinkTest, TokenIsNeverSentInPlaintextToTheNetwork) {
+  graspd::testing::TestCertificates certs;
+  CellConfig cell;
+  cell.graspd_token_file = certs.WriteFile("t", "bridge-token-0123456789\n");
+  cell.graspd_address = "graspd.example.internal:50051";
+  Result<GraspdLink> plain = LoadGraspdLink(cell);
+  ASSERT_FALSE(plain.ok()) << "the bridge would send its token in plaintext to the network";
+  EXPECT_EQ(plain.error().ToString(),
+            "graspd_token_file: the token would be sent in plaintext to "
+            "'graspd.example.internal:50051': set graspd_tls (graspd with tls.cert_file) or "
+            "reach graspd on a loopback or unix: address");
+  // Loopback and unix sockets never leave the machine; TLS protects the rest.
+  for (const char* local : {"127.0.0.1:50051", "localhost:50051", "unix:/run/graspd.sock"}) {
+    cell.graspd_address = local;
+    EXPECT_TRUE(LoadGraspdLink(cell).ok()) << local;
+  }
+  cell.graspd_address = "graspd.example.internal:50051";
+  cell.graspd_tls.ca_file = certs.ca_cert();
+  EXPECT_TRUE(LoadGraspdLink(cell).ok());
+}
+
+TEST(GraspdLinkTest, KeyAndTokenFilesOpenToOtherUsersAreRefused) {
+  graspd::testing::TestCertificates certs;
+  CellConfig cell;
+  cell.graspd_tls = {certs.ca_cert(), certs.client_cert(), certs.client_key(), "localhost"};
+  cell.graspd_token_file = certs.WriteFile("t", "bridge-token-0123456789\n");
+  ASSERT_TRUE(LoadGraspdLink(cell).ok());
+  ASSERT_EQ(::chmod(cell.graspd_token_file.c_str(), 0644), 0);
+  Result<GraspdLink> open_token = LoadGraspdLink(cell);
+  ASSERT_FALSE(open_token.ok()) << "a world-readable token file was accepted";
+  EXPECT_EQ(open_token.error().ToString(), "graspd_token_file: '" + cell.graspd_token_file +
+                                               "' is open to group or others (mode 0644); chmod "
+                                               "600 it");
+  ASSERT_EQ(::chmod(cell.graspd_token_file.c_str(), 0600), 0);
+  ASSERT_EQ(::chmod(certs.client_key().c_str(), 0604), 0);
+  Result<GraspdLink> open_key = LoadGraspdLink(cell);
+  ASSERT_FALSE(open_key.ok()) << "a world-readable client key was accepted";
+  EXPECT_EQ(open_key.error().field, "graspd_tls.key_file");
+  EXPECT_NE(open_key.error().message.find("(mode 0604)"), std::string::npos);
 }
 
 }  // namespace

@@ -12,3 +12,11 @@ graspd_test(tls_server_test SOURCES tls_server_test.cc
             DEPS graspd_server_test_support graspd_test_certificates)
 graspd_test(token_auth_service_test SOURCES token_auth_service_test.cc
             DEPS graspd_server_test_support graspd_test_certificates)
+# The graspd executable on a network address: robot control and tokens need TLS (findings 1, 2).
+graspd_test(listen_exposure_binary_test SOURCES listen_exposure_binary_test.cc
+            DEPS graspd_server_test_support graspd_test_certificates)
+target_compile_definitions(listen_exposure_binary_test PRIVATE GRASPD_BINARY="$<TARGET_FILE:graspd>")
+add_dependencies(listen_exposure_binary_test graspd)
+# Robot identity: the tokens file's robots lists and the robot_audit log lines (finding 7).
+graspd_test(robot_access_service_test SOURCES robot_access_service_test.cc
+            DEPS graspd_server_test_support graspd_test_certificates)

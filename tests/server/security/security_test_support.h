@@ -43,6 +43,16 @@ inline std::shared_ptr<grpc::ChannelCredentials> TlsCredentials(const std::strin
   return grpc::SslCredentials(options);
 }
 
+// A channel on a connection of its own: graspd binds a connection to the first
+// client token used on it, so a test that switches tokens needs one per token.
+inline std::shared_ptr<grpc::Channel> OwnConnection(
+    const std::string& target,
+    std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials()) {
+  grpc::ChannelArguments args;
+  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  return grpc::CreateCustomChannel(target, std::move(credentials), args);
+}
+
 inline void SetShortDeadline(grpc::ClientContext& context) {
   context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(10));
 }

@@ -1,6 +1,10 @@
 // TLS and mutual TLS on a real graspd: a TLS call works, a plaintext client
 // cannot reach it, client certificates are required and checked against
 // tls.client_ca_file, and bad PEM files fail Start() naming their key.
+#include <sys/stat.h>
+
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 #include "tests/server/security/security_test_support.h"
@@ -120,6 +124,42 @@ TEST_F(TlsServerTest, BadTokenFileFailsStartNamingTheKey) {
   config.auth.tokens_file = certs_.WriteFile(
       "bad_tokens.yaml", "tokens:\n  - {name: a, token: short, roles: [planner]}\n");
   EXPECT_NE(StartError(config).find("auth.tokens_file: tokens[0].token"), std::string::npos);
+}
+
+TEST_F(TlsServerTest, KeyFileOpenToOtherUsersFailsStartNamingTheKeyAndMode) {
+  const std::string key = certs_.server_key();
+  ASSERT_EQ(::chmod(key.c_str(), 0644), 0);
+  EXPECT_EQ(StartError(TlsConfig(/*mutual=*/false)),
+            "tls.key_file: '" + key + "' is open to group or others (mode 0644); chmod 600 it");
+  ASSERT_EQ(::chmod(key.c_str(), 0600), 0);
+  EXPECT_EQ(StartError(TlsConfig(/*mutual=*/false)), "");
+}
+
+// openssl s_client against the server: whether a handshake with `version`
+// ("-tls1", "-tls1_1", "-tls1_2") agreed on a cipher. s_client's exit code
+// cannot tell (graspd closes a connection that sends no HTTP/2). SECLEVEL=0 lets
+// the client offer TLS 1.0/1.1 at all (Debian's OpenSSL refuses them by
+// default), so a refusal is the server's.
+bool Handshakes(int port, const std::string& version, const std::string& ca,
+                const std::string& out_path) {
+  const std::string command = "openssl s_client -connect 127.0.0.1:" + std::to_string(port) + " " +
+                              version + " -cipher DEFAULT@SECLEVEL=0 -CAfile " + ca +
+                              " </dev/null >" + out_path + " 2>&1";
+  EXPECT_NE(std::system(command.c_str()), -1);
+  const std::string out = graspd::testing::ReadTextFile(out_path);
+  EXPECT_NE(out.find("CONNECTED"), std::string::npos) << out;
+  return out.find("Cipher is ") != std::string::npos &&
+         out.find("Cipher is (NONE)") == std::string::npos;
+}
+
+TEST_F(TlsServerTest, TlsBelow12IsRefused) {
+  TestServer server(TlsConfig(/*mutual=*/false));
+  const int port = server.server().port();
+  const std::string out = certs_.dir() + "/s_client.out";
+  EXPECT_TRUE(Handshakes(port, "-tls1_2", certs_.ca_cert(), out));
+  EXPECT_TRUE(Handshakes(port, "-tls1_3", certs_.ca_cert(), out));
+  EXPECT_FALSE(Handshakes(port, "-tls1_1", certs_.ca_cert(), out)) << "TLS 1.1 was accepted";
+  EXPECT_FALSE(Handshakes(port, "-tls1", certs_.ca_cert(), out)) << "TLS 1.0 was accepted";
 }
 
 }  // namespace

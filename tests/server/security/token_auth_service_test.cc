@@ -114,26 +114,42 @@ TEST_F(TokenAuthServiceTest, MissingOrUnknownTokenIsUnauthenticatedAndNeverReach
 
 TEST_F(TokenAuthServiceTest, RolesDecideWhichRobotCallsAreAllowed) {
   TestServer server(TokenConfig());
-  auto channel = server.channel();
-  const grpc::Status operator_attach = Attach(channel, kOperatorToken);
+  const auto channel = [&server] { return OwnConnection(server.address()); };
+  const grpc::Status operator_attach = Attach(channel(), kOperatorToken);
   EXPECT_EQ(operator_attach.error_code(), grpc::StatusCode::PERMISSION_DENIED);
   EXPECT_NE(operator_attach.error_message().find("operator-1"), std::string::npos);
-  EXPECT_EQ(Pick(channel, kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
-  EXPECT_EQ(Pick(channel, kPlannerToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
-  EXPECT_EQ(Attach(channel, "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(Pick(channel(), kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  EXPECT_EQ(Pick(channel(), kPlannerToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  EXPECT_EQ(Attach(channel(), "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
   EXPECT_EQ(server.log_text().find("RobotService"), std::string::npos) << server.log_text();
   // The operator's Pick reaches the handler (which refuses the empty request).
-  const grpc::Status operator_pick = Pick(channel, kOperatorToken);
+  const grpc::Status operator_pick = Pick(channel(), kOperatorToken);
   EXPECT_NE(operator_pick.error_code(), grpc::StatusCode::PERMISSION_DENIED);
   EXPECT_NE(operator_pick.error_code(), grpc::StatusCode::UNAUTHENTICATED);
   EXPECT_NE(server.log_text().find("RobotService/Pick"), std::string::npos);
   // Every valid token may stop a robot; no token may not.
   for (const char* token : {kPlannerToken, kOperatorToken, kBridgeToken}) {
-    EXPECT_EQ(EmergencyStop(channel, token).error_code(), grpc::StatusCode::NOT_FOUND) << token;
+    EXPECT_EQ(EmergencyStop(channel(), token).error_code(), grpc::StatusCode::NOT_FOUND) << token;
   }
-  EXPECT_EQ(EmergencyStop(channel, "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(EmergencyStop(channel(), "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
   // The bridge token passes the check (the stream then ends without a hello).
-  EXPECT_NE(Attach(channel, kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  EXPECT_NE(Attach(channel(), kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+}
+
+TEST_F(TokenAuthServiceTest, AConnectionServesTheClientOfItsFirstToken) {
+  TestServer server(TokenConfig());
+  auto channel = OwnConnection(server.address());
+  EXPECT_EQ(EmergencyStop(channel, kPlannerToken).error_code(), grpc::StatusCode::NOT_FOUND);
+  // Another client's token on the same connection would act as planner-1.
+  const grpc::Status other = EmergencyStop(channel, kOperatorToken);
+  EXPECT_EQ(other.error_code(), grpc::StatusCode::UNAUTHENTICATED) << other.error_message();
+  EXPECT_EQ(other.error_message(),
+            "this connection already carries another client's token: use one connection per "
+            "token");
+  EXPECT_EQ(EmergencyStop(channel, kPlannerToken).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(CheckHealth(channel, ""), 1);  // health needs no token
+  EXPECT_EQ(EmergencyStop(OwnConnection(server.address()), kOperatorToken).error_code(),
+            grpc::StatusCode::NOT_FOUND);
 }
 
 TEST_F(TokenAuthServiceTest, HealthNeedsNoTokenEvenWithAWrongOne) {
@@ -148,13 +164,15 @@ TEST_F(TokenAuthServiceTest, TokensOverMutualTls) {
   config.tls.key_file = certs_.server_key();
   config.tls.client_ca_file = certs_.ca_cert();
   TestServer server(config);
-  auto channel = grpc::CreateChannel(
-      "localhost:" + std::to_string(server.server().port()),
-      TlsCredentials(certs_.ca_cert(), certs_.client_cert(), certs_.client_key()));
-  EXPECT_EQ(CheckHealth(channel, ""), 1);
-  EXPECT_EQ(Pick(channel, kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
-  EXPECT_EQ(EmergencyStop(channel, kPlannerToken).error_code(), grpc::StatusCode::NOT_FOUND);
-  EXPECT_EQ(EmergencyStop(channel, "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  const auto channel = [&server, this] {
+    return OwnConnection(
+        "localhost:" + std::to_string(server.server().port()),
+        TlsCredentials(certs_.ca_cert(), certs_.client_cert(), certs_.client_key()));
+  };
+  EXPECT_EQ(CheckHealth(channel(), ""), 1);
+  EXPECT_EQ(Pick(channel(), kBridgeToken).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  EXPECT_EQ(EmergencyStop(channel(), kPlannerToken).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(EmergencyStop(channel(), "").error_code(), grpc::StatusCode::UNAUTHENTICATED);
 }
 
 }  // namespace

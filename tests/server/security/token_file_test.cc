@@ -1,5 +1,10 @@
 #include "server/security/token_file.h"
 
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 namespace graspd::server {
@@ -51,7 +56,7 @@ TEST(TokenFileTest, ErrorsNameTheEntryAndNeverTheToken) {
   EXPECT_EQ(ErrorOf("tokens:\n  - {name: a, token: aaaaaaaaaaaaaaaa, roles: [planner, planner]}\n"),
             "auth.tokens_file: tokens[0].roles: role 'planner' listed twice");
   EXPECT_EQ(ErrorOf("tokens:\n  - {name: a, token: aaaaaaaaaaaaaaaa, roles: [planner], x: 1}\n"),
-            "auth.tokens_file: tokens[0].x: unknown key (expected name, token, roles)");
+            "auth.tokens_file: tokens[0].x: unknown key (expected name, token, roles, robots)");
   EXPECT_EQ(ErrorOf("tokens: []\n"), "auth.tokens_file: tokens: expected a non-empty list");
   EXPECT_EQ(ErrorOf("clients: 1\n"), "auth.tokens_file: expected a mapping with a 'tokens' list");
   EXPECT_EQ(ErrorOf("tokens: [\n"), "auth.tokens_file: not valid YAML (line 2)");
@@ -61,6 +66,43 @@ TEST(TokenFileTest, UnreadableFileNamesTheKey) {
   Result<std::vector<ClientToken>> loaded = LoadTokenFile("/nonexistent/tokens.yaml");
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(loaded.error().ToString(), "auth.tokens_file: cannot read '/nonexistent/tokens.yaml'");
+}
+
+TEST(TokenFileTest, RobotsListLimitsAnEntryAndIsOptional) {
+  Result<std::vector<ClientToken>> parsed = ParseTokenFile(
+      "tokens:\n"
+      "  - {name: cell-1-bridge, token: aaaaaaaaaaaaaaaa, roles: [bridge], robots: [cell-1]}\n"
+      "  - {name: ops, token: bbbbbbbbbbbbbbbb, roles: [operator], robots: [cell-1, cell-2]}\n"
+      "  - {name: all, token: cccccccccccccccc, roles: [operator]}\n");
+  ASSERT_TRUE(parsed.ok()) << parsed.error().ToString();
+  ASSERT_EQ(parsed->size(), 3u);
+  EXPECT_EQ((*parsed)[0].robots, std::vector<std::string>{"cell-1"});
+  EXPECT_EQ((*parsed)[1].robots, (std::vector<std::string>{"cell-1", "cell-2"}));
+  EXPECT_EQ((*parsed)[2].robots, std::nullopt);  // no list: every robot
+
+  const std::string head = "tokens:\n  - {name: a, token: aaaaaaaaaaaaaaaa, roles: [bridge], ";
+  EXPECT_EQ(ErrorOf(head + "robots: []}\n"),
+            "auth.tokens_file: tokens[0].robots: expected a non-empty list of robot names (omit "
+            "the key for every robot)");
+  EXPECT_EQ(ErrorOf(head + "robots: [x, x]}\n"),
+            "auth.tokens_file: tokens[0].robots: robot 'x' listed twice");
+  EXPECT_EQ(ErrorOf(head + "robots: cell-1}\n"),
+            "auth.tokens_file: tokens[0].robots: expected a non-empty list of robot names (omit "
+            "the key for every robot)");
+}
+
+TEST(TokenFileTest, FileOpenToOtherUsersIsRefusedNamingTheKeyAndMode) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "token_file_test_world_readable.yaml").string();
+  std::ofstream(path) << "tokens:\n  - {name: a, token: aaaaaaaaaaaaaaaa, roles: [planner]}\n";
+  ASSERT_EQ(::chmod(path.c_str(), 0644), 0);
+  Result<std::vector<ClientToken>> loaded = LoadTokenFile(path);
+  ASSERT_FALSE(loaded.ok()) << "a world-readable tokens file was accepted";
+  EXPECT_EQ(
+      loaded.error().ToString(),
+      "auth.tokens_file: '" + path + "' is open to group or others (mode 0644); chmod 600 it");
+  ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+  EXPECT_TRUE(LoadTokenFile(path).ok());
 }
 
 }  // namespace
