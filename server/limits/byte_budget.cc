@@ -43,7 +43,12 @@ std::int64_t ByteBudget::used_bytes() const {
 
 MaybeError ByteBudget::Take(std::int64_t bytes) {
   std::lock_guard lock(mu_);
-  if (bytes < 0 || bytes > limit_bytes_ - used_bytes_) {
+  if (bytes < 0 || bytes > limit_bytes_) {
+    return Error{ErrorCode::kResourceExhausted, key_,
+                 std::to_string(bytes) + " bytes exceed the whole budget of " +
+                     std::to_string(limit_bytes_) + " bytes; send less"};
+  }
+  if (bytes > limit_bytes_ - used_bytes_) {
     return Error{ErrorCode::kResourceExhausted, key_,
                  std::to_string(bytes) + " bytes do not fit: " + std::to_string(used_bytes_) +
                      " of " + std::to_string(limit_bytes_) +

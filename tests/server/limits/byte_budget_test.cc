@@ -38,7 +38,12 @@ TEST(ByteBudgetTest, ReservationsShareTheLimitAndGiveBackOnDestruction) {
 
 TEST(ByteBudgetTest, OneRequestLargerThanTheWholeBudgetIsRefusedEvenWhenIdle) {
   ByteBudget budget(1000, "key");
-  EXPECT_EQ(budget.Reserve(1001).error().code, ErrorCode::kResourceExhausted);
+  Result<ByteReservation> r = budget.Reserve(1001);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::kResourceExhausted);
+  // Retrying cannot help: the message says so instead of "retry later".
+  EXPECT_NE(r.error().message.find("exceed the whole budget of 1000"), std::string::npos)
+      << r.error().message;
   EXPECT_EQ(budget.used_bytes(), 0);
 }
 
