@@ -226,8 +226,9 @@ void PickReactor::OnCancel() {
   {
     std::lock_guard lock(job_state_->mu);
     job_state_->cancelled = true;
-    // The planning task sees the stop token and ends the call itself.
-    if (job_state_->planning) return;
+    // The planning task sees the stop token (or, while it sends the job, the
+    // flag) and ends the call itself.
+    if (job_state_->planning || job_state_->starting) return;
     job_id = job_state_->job_id;
   }
   if (!job_id.empty()) registry_.CancelJob(request_->robot(), job_id, "the caller cancelled");
