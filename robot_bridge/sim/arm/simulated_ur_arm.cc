@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace graspd::ur {
 namespace {
@@ -99,10 +100,13 @@ void SimulatedUrArm::StepLocked(Clock::time_point now) {
 }
 
 bool SimulatedUrArm::PowerOn(std::string* why) {
-  std::lock_guard<std::mutex> lock(mu_);
+  std::unique_lock<std::mutex> lock(mu_);
   StepLocked(Clock::now());
   if (state_.robot_mode == RobotMode::kPowerOff) {
     state_.robot_mode = RobotMode::kIdle;
+    const std::function<void(RobotMode)> hook = mode_hook_;
+    lock.unlock();
+    if (hook) hook(RobotMode::kIdle);
     return true;
   }
   if (state_.robot_mode == RobotMode::kIdle || state_.robot_mode == RobotMode::kRunning) {
@@ -124,10 +128,13 @@ bool SimulatedUrArm::PowerOff() {
 }
 
 bool SimulatedUrArm::BrakeRelease(std::string* why) {
-  std::lock_guard<std::mutex> lock(mu_);
+  std::unique_lock<std::mutex> lock(mu_);
   StepLocked(Clock::now());
   if (state_.robot_mode == RobotMode::kIdle || state_.robot_mode == RobotMode::kRunning) {
     state_.robot_mode = RobotMode::kRunning;
+    const std::function<void(RobotMode)> hook = mode_hook_;
+    lock.unlock();
+    if (hook) hook(RobotMode::kRunning);
     return true;
   }
   SetWhy(why, std::string("cannot release the brakes in mode ") + RobotModeName(state_.robot_mode));
@@ -229,6 +236,17 @@ void SimulatedUrArm::TriggerProtectiveStop() {
   moving_ = false;
   state_.actual_qd = JointVector{};
   state_.target_q = state_.actual_q;
+}
+
+void SimulatedUrArm::ReportSafetyMode(SafetyMode mode) {
+  std::lock_guard<std::mutex> lock(mu_);
+  StepLocked(Clock::now());
+  state_.safety_mode = mode;
+}
+
+void SimulatedUrArm::SetModeChangeHook(std::function<void(RobotMode)> hook) {
+  std::lock_guard<std::mutex> lock(mu_);
+  mode_hook_ = std::move(hook);
 }
 
 }  // namespace graspd::ur

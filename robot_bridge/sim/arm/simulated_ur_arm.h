@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 
@@ -64,6 +65,12 @@ class SimulatedUrArm {
 
   // Fault injection for tests.
   void TriggerProtectiveStop();
+  // Only the safety mode RTDE reports changes (motion goes on): a controller
+  // whose own stop the bridge must not rely on.
+  void ReportSafetyMode(SafetyMode mode);
+  // Called (outside the lock, on the Dashboard's thread) after power on /
+  // brake release changed the robot mode; tests use it to act between steps.
+  void SetModeChangeHook(std::function<void(RobotMode)> hook);
 
  private:
   void StepLocked(std::chrono::steady_clock::time_point now);
@@ -79,6 +86,7 @@ class SimulatedUrArm {
   bool moving_ = false;
   bool last_succeeded_ = false;
   std::uint64_t program_stops_ = 0;
+  std::function<void(RobotMode)> mode_hook_;
 };
 
 }  // namespace graspd::ur

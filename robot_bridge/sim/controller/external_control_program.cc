@@ -174,6 +174,7 @@ void ExternalControlProgram::StartTrajectory(std::int32_t point_count) {
     }
     trajectory.push_back(*point);
   }
+  if (decoded && hooks_.on_trajectory) hooks_.on_trajectory(trajectory);
   std::string why;
   if (!decoded || !arm_.FollowTrajectory(trajectory, &why)) {
     if (!why.empty()) std::fprintf(stderr, "graspd-ur-sim: trajectory refused: %s\n", why.c_str());

@@ -36,6 +36,9 @@ class ExternalControlProgram {
  public:
   struct Hooks {
     std::function<void()> on_motion_command;  // each TRAJECTORY_START that moved the arm
+    // Every trajectory as decoded from the wire (times from the segment durations), before
+    // the arm follows it.
+    std::function<void(const JointTrajectory&)> on_trajectory;
   };
   // Starts the program (it connects back on its own thread).
   static std::unique_ptr<ExternalControlProgram> Start(SimulatedUrArm& arm,

@@ -69,6 +69,10 @@ void UrControllerSim::OnScript(const std::string& script) {
   }
   ExternalControlProgram::Hooks hooks;
   hooks.on_motion_command = [this] { OnMotionCommand(); };
+  hooks.on_trajectory = [this](const JointTrajectory& trajectory) {
+    std::lock_guard<std::mutex> motion_lock(motion_mu_);
+    last_trajectory_ = trajectory;
+  };
   program_ = ExternalControlProgram::Start(*arm_, ours->value(), std::move(hooks));
 }
 
@@ -80,6 +84,15 @@ void UrControllerSim::OnMotionCommand() {
 }
 
 void UrControllerSim::TriggerProtectiveStop() { arm_->TriggerProtectiveStop(); }
+
+void UrControllerSim::ReportSafetyMode(SafetyMode mode) { arm_->ReportSafetyMode(mode); }
+
+void UrControllerSim::PauseRtde(bool paused) { rtde_->PauseSending(paused); }
+
+JointTrajectory UrControllerSim::last_trajectory() {
+  std::lock_guard<std::mutex> lock(motion_mu_);
+  return last_trajectory_;
+}
 
 void UrControllerSim::DropConnections() {
   rtde_->DropConnections();

@@ -49,6 +49,10 @@ class UrControllerSim {
   SimulatedUrArm& arm() { return *arm_; }
 
   void TriggerProtectiveStop();
+  // Fault injection: RTDE reports `mode`, motion goes on (SimulatedUrArm::ReportSafetyMode).
+  void ReportSafetyMode(SafetyMode mode);
+  // Fault injection: RTDE stays connected but sends nothing while paused.
+  void PauseRtde(bool paused);
   // Closes every client connection of every server and ends the running
   // program (its links to the bridge close too); the servers keep accepting.
   void DropConnections();
@@ -56,6 +60,9 @@ class UrControllerSim {
   // When the first / how many TRAJECTORY_STARTs set the arm moving.
   std::optional<std::chrono::steady_clock::time_point> first_motion_command_time();
   std::size_t motion_commands_received();
+  // The last trajectory the program received, times as on the wire (each
+  // point's time = the sum of the segment durations sent); empty before one.
+  JointTrajectory last_trajectory();
   // The external-control program is running (connected back to the bridge).
   bool program_running();
   // Why the last program ended; empty when none has.
@@ -75,6 +82,7 @@ class UrControllerSim {
   std::mutex motion_mu_;  // separate: the program's thread reports motion while mu_ may be held
   std::size_t motion_commands_ = 0;
   std::optional<std::chrono::steady_clock::time_point> first_motion_;
+  JointTrajectory last_trajectory_;  // guarded by motion_mu_
   // Servers last: destroyed first, before what their threads use.
   std::unique_ptr<RtdeServer> rtde_;
   std::unique_ptr<DashboardServer> dashboard_;

@@ -255,6 +255,10 @@ void RtdeServer::Send(Session& s) {
       s.cv.wait_until(lock, s.next_tick);  // the steady timer: sleep until the tick
       continue;
     }
+    if (paused_.load()) {  // fault injection: the link stays up, the packages stop
+      s.next_tick += s.period;
+      continue;
+    }
     UrState state = arm_.Snapshot();
     state.timestamp_s = std::chrono::duration<double>(s.next_tick - start_).count();
     std::vector<rtde::Value> values;
@@ -278,5 +282,7 @@ void RtdeServer::Send(Session& s) {
   s.Close();
   s.sender_done.store(true);
 }
+
+void RtdeServer::PauseSending(bool paused) { paused_.store(paused); }
 
 }  // namespace graspd::ur

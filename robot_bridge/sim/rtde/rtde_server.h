@@ -47,6 +47,9 @@ class RtdeServer {
   void DropConnections();
   // Sessions currently open.
   std::size_t connections();
+  // Fault injection: while paused, started sessions send no data packages but
+  // stay connected (a controller whose state stream went silent).
+  void PauseSending(bool paused);
 
  private:
   struct Session;
@@ -62,6 +65,7 @@ class RtdeServer {
   std::uint16_t port_ = 0;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::atomic<bool> stopping_{false};
+  std::atomic<bool> paused_{false};
   std::thread accept_thread_;
   std::mutex sessions_mu_;
   std::list<std::unique_ptr<Session>> sessions_;
