@@ -1,6 +1,7 @@
 #include "robot_bridge/bridge/bridge_arm.h"
 
 #include "robot_bridge/grippers/gripper_factory.h"
+#include "robot_bridge/grippers/gripper_models.h"
 #include "robot_bridge/ur/arm/ur_arm_controller.h"
 
 namespace graspd::bridge {
@@ -26,8 +27,30 @@ ArmSafetyConfig MakeArmSafetyConfig(const ArmCellConfig& arm, const CellConfig& 
   s.table_clearance_m = cell.table_clearance_m;
   s.X_FT = Pose::Identity();
   s.X_FT.translation() = Eigen::Vector3d(0.0, 0.0, arm.tcp_offset_m);
+  s.joint_limits.min_q = arm.min_q_rad;
+  s.joint_limits.max_q = arm.max_q_rad;
   s.cell_caps = {arm.max_joint_speed_rad_s, arm.max_joint_accel_rad_s2, arm.max_tool_speed_m_s};
   s.dh = arm.model == "ur5e" ? UrDhParameters::Ur5e() : UrDhParameters::Ur5();
+  // The gripper's envelope in the tool frame T (z along the approach, the
+  // flange at z = -tcp_offset_m): the body from the flange to the finger
+  // roots, the fingers at the widest opening with their tips at the tool centre.
+  const double finger_length = arm.finger_size_m.z();
+  const double body_length = arm.tcp_offset_m - finger_length;
+  if (body_length > 0) {
+    ToolPart& body = s.tool_parts.emplace_back();
+    body.name = "gripper body";
+    body.X_TP.translation() = Eigen::Vector3d(0, 0, -arm.tcp_offset_m + body_length / 2);
+    body.size_m = Eigen::Vector3d(arm.body_size_m.x(), arm.body_size_m.y(), body_length);
+  }
+  const Result<GripperRange> range = GripperRangeOf(arm.gripper_type);
+  const double half_open = range.ok() ? range->max_width_m / 2 : 0.0;
+  for (const double side : {-1.0, 1.0}) {
+    ToolPart& finger = s.tool_parts.emplace_back();
+    finger.name = "finger";
+    finger.X_TP.translation() =
+        Eigen::Vector3d(side * (half_open + arm.finger_size_m.x() / 2), 0, -finger_length / 2);
+    finger.size_m = arm.finger_size_m;
+  }
   return s;
 }
 
@@ -57,7 +80,10 @@ Result<std::unique_ptr<BridgeArm>> MakeUrBridgeArm(const ArmCellConfig& arm,
   controller.external_control.reverse_port = arm.reverse_port;
   controller.external_control.trajectory_port = arm.trajectory_port;
   controller.external_control.script_command_port = arm.script_command_port;
+  controller.external_control.robot_host = arm.controller_host;
   controller.external_control.watchdog = std::chrono::milliseconds(arm.watchdog_ms);
+  controller.external_control.keepalive_period = std::chrono::milliseconds(kKeepalivePeriodMs);
+  controller.caps = EffectiveCaps(bridge_arm->safety);
   Result<std::unique_ptr<ur::UrArmController>> ur_arm = ur::UrArmController::Create(controller);
   if (!ur_arm.ok()) return ur_arm.error();
   bridge_arm->arm = std::move(ur_arm).value();

@@ -239,11 +239,21 @@ void BridgeSession::ServeOnce() {
       stream.last_server_ms = NowMs();
       switch (message.message_case()) {
         case v1::AttachResponse::kAttached: {
-          stream.server_timeout_ms = static_cast<int>(message.attached().heartbeat_timeout_ms());
+          // Bounded by the cell (max_heartbeat_timeout_ms): graspd cannot make
+          // the bridge wait out a longer silence before it holds the arms.
+          bool clamped = false;
+          stream.server_timeout_ms = EffectiveHeartbeatTimeoutMs(
+              cell_, message.attached().heartbeat_timeout_ms(), &clamped);
           std::lock_guard lock(mu_);
           status_.attached = true;
           ++status_.attach_count;
-          status_.last_event = "attached as " + message.attached().robot_name();
+          status_.last_event =
+              "attached as " + message.attached().robot_name() +
+              (clamped ? " (graspd's heartbeat timeout " +
+                             std::to_string(message.attached().heartbeat_timeout_ms()) +
+                             " ms clamped to the cell's max_heartbeat_timeout_ms " +
+                             std::to_string(cell_.max_heartbeat_timeout_ms) + " ms)"
+                       : "");
           break;
         }
         case v1::AttachResponse::kJob:

@@ -58,32 +58,32 @@ void RunPickJob(const v1::PickJob& job, const std::vector<BridgeArm*>& arms, con
   Result<PickJobSpec> spec = ToPickJobSpec(job, cell);
   if (!spec.ok()) return fail("", "refused: " + spec.error().ToString());
 
-  // Arms that cannot get ready take no part; their reasons go into the failure.
-  std::vector<BridgeArm*> ready;
+  // Pipeline B's choice on every arm as it is now; only the arm about to
+  // run the job is readied (and only that one may be powered on, when its
+  // cell entry allows it).
   std::vector<ArmDescription> descriptions;
-  std::string not_ready;
-  for (BridgeArm* arm : arms) {
-    if (MaybeError e = arm->arm->EnsureReady(kReadyTimeout)) {
-      not_ready += arm->config.name + ": " + e->ToString() + "; ";
-      continue;
-    }
-    ready.push_back(arm);
-    descriptions.push_back(arm->Describe());
-  }
-  if (ready.empty()) return fail("", "no arm is ready: " + not_ready);
-
+  for (BridgeArm* arm : arms) descriptions.push_back(arm->Describe());
   const ArmChoice choice = ChooseArm(descriptions, spec->grasps_W);
-  std::string reasons = not_ready;
+  std::string reasons;
   for (const ArmAttempt& attempt : choice.attempts) {
+    if (stop.load()) return fail("", "stopped");
     if (!attempt.reachable) {
       reasons += attempt.arm + ": " + attempt.reason + "; ";
       continue;
     }
     BridgeArm* arm = nullptr;
-    for (BridgeArm* candidate : ready) {
+    for (BridgeArm* candidate : arms) {
       if (candidate->config.name == attempt.arm) arm = candidate;
     }
     if (arm == nullptr) continue;
+    const ReadyOptions ready{kReadyTimeout, arm->config.auto_enable};
+    if (MaybeError e = arm->arm->EnsureReady(ready, stop)) {
+      if (e->code == ErrorCode::kCancelled || stop.load()) return fail(arm->config.name, "stopped");
+      // Not ready: nothing moved, so the next arm may still do it.
+      reasons += arm->config.name + ": " + e->ToString() + "; ";
+      continue;
+    }
+    if (stop.load()) return fail(arm->config.name, "stopped");
     bool moved = false;
     std::optional<PickProgressEvent> failure;
     PickSequence sequence(*arm->arm, *arm->gripper, arm->safety);

@@ -3,9 +3,13 @@
 // Pipeline B and robot_bridge/): the
 // grasps (cell frame) are checked (finite poses, gripper range), the arm is
 // chosen by pipeline B's rule (the hand closest to the mean grasp position,
-// with UR IK reachability; core/arms ChooseArm), and the pick sequence runs on
-// it; when that arm cannot execute any grasp before moving (unsafe or
-// unreachable), the next arm in ChooseArm's order tries. Progress is reported
+// with UR IK reachability; core/arms ChooseArm), only that arm is readied
+// (EnsureReady; powered on and its brakes released only when its cell entry
+// says auto_enable: true, otherwise an arm that is not RUNNING fails with that
+// reason), and the pick sequence runs on it; when that arm is not ready or
+// cannot execute any grasp before moving (unsafe or unreachable), the next arm
+// in ChooseArm's order tries. `stop` is checked between the steps (a stop while
+// readying leaves the brakes applied; FAILED "stopped"). Progress is reported
 // as JobProgress messages; the last one is FAILED, PLACED, or LIFTED for a job
 // without a place pose. Blocking; call from the job thread.
 

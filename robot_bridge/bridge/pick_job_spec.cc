@@ -28,6 +28,19 @@ Result<PickJobSpec> ToPickJobSpec(const v1::PickJob& job, const CellConfig& cell
     grasp.object_id = g.object_id();
     grasp.planner = g.planner();
   }
+  if (job.has_object_box()) {
+    // The held object's box: checked with the tool from the grasp to the place.
+    Result<Pose> X_WB = FromProtoPose(job.object_box().pose(), "job.object_box.pose");
+    if (!X_WB.ok()) return X_WB.error();
+    if (MaybeError e = CheckPose(*X_WB, "job.object_box.pose")) return *e;
+    const v1::Vector3& size = job.object_box().size_m();
+    const Eigen::Vector3d size_m(size.x(), size.y(), size.z());
+    if (!size_m.allFinite() || (size_m.array() < 0).any() || (size_m.array() > 2.0).any()) {
+      return InvalidArgument("job.object_box.size_m", "sizes must be in [0, 2] m");
+    }
+    spec.object_box_W = OrientedBox{*X_WB, size_m};
+    spec.object_box_id = job.grasps(0).object_id();  // graspd sends the first grasp's object
+  }
   if (job.has_place_pose()) {
     Result<Pose> place = FromProtoPose(job.place_pose(), "job.place_pose");
     if (!place.ok()) return place.error();

@@ -11,7 +11,6 @@ namespace {
 // Rounding slack on the caps: a planner that hits a cap exactly must pass.
 constexpr double kCapSlack = 1e-6;
 constexpr double kInterpolationStepRad = 0.01;
-constexpr double kStartToleranceRad = 1e-3;
 
 std::string Format(const char* format, double a, double b = 0, double c = 0, double d = 0) {
   char buf[256];
@@ -42,7 +41,9 @@ MaybeError CheckCap(double value, double hard, const std::string& field, const c
 
 MaybeError CheckToolPosition(const ArmSafetyConfig& config, const JointVector& q,
                              const std::string& field, const std::string& where) {
-  return CheckToolCentre(config, ToolPoseInWorld(config, q).translation(), field, where);
+  const Pose X_WT = ToolPoseInWorld(config, q);
+  if (MaybeError e = CheckToolCentre(config, X_WT.translation(), field, where)) return e;
+  return CheckToolParts(config, X_WT, field, where);
 }
 
 MaybeError CheckWaypointValues(const JointTrajectory& trajectory, const ArmSafetyConfig& config,
@@ -172,6 +173,38 @@ MaybeError CheckToolCentre(const ArmSafetyConfig& config, const Eigen::Vector3d&
   return std::nullopt;
 }
 
+MaybeError CheckToolParts(const ArmSafetyConfig& config, const Pose& X_WT, const std::string& field,
+                          const std::string& where) {
+  const AxisAlignedBox& box = config.workspace_W;
+  for (const ToolPart& part : config.tool_parts) {
+    const Pose X_WP = X_WT * part.X_TP;
+    const double floor = part.rests_on_table ? config.table_height_W_m - kRestingToleranceM
+                                             : config.table_height_W_m + config.table_clearance_m;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d sign((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
+                                 (corner & 4) ? 1.0 : -1.0);
+      const Eigen::Vector3d p = X_WP * (0.5 * sign.cwiseProduct(part.size_m));
+      if (!p.allFinite()) return InvalidArgument(field, where + part.name + " not finite");
+      if ((p.array() < box.min_m.array()).any() || (p.array() > box.max_m.array()).any()) {
+        return InvalidArgument(field, where + part.name + " corner " + Point(p) +
+                                          " outside the workspace box " + Point(box.min_m) +
+                                          " to " + Point(box.max_m));
+      }
+      if (p.z() < floor) {
+        return InvalidArgument(
+            field, where + part.name +
+                       (part.rests_on_table
+                            ? Format(" corner at z = %.4f m, into the table (%.4f m)", p.z(),
+                                     config.table_height_W_m)
+                            : Format(" corner at z = %.4f m, below the table (%.4f m) + "
+                                     "clearance %.4f m",
+                                     p.z(), config.table_height_W_m, config.table_clearance_m)));
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 MotionCaps TighterCaps(const MotionCaps& a, const MotionCaps& b) {
   return {std::min(a.max_joint_speed_rad_s, b.max_joint_speed_rad_s),
           std::min(a.max_joint_accel_rad_s2, b.max_joint_accel_rad_s2),
@@ -185,11 +218,25 @@ MotionCaps EffectiveCaps(const ArmSafetyConfig& config, const MotionCaps& hard) 
 MaybeError CheckArmSafetyConfig(const ArmSafetyConfig& config, const MotionCaps& hard) {
   if (MaybeError e = CheckPose(config.X_WBase, "X_WBase")) return e;
   if (MaybeError e = CheckPose(config.X_FT, "X_FT")) return e;
+  const UrJointLimits ur5;
   for (int j = 0; j < 6; ++j) {
     const double lo = config.joint_limits.min_q[j], hi = config.joint_limits.max_q[j];
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
       return InvalidArgument(Indexed("joint_limits", j),
                              Format("limits [%g, %g] are not an interval", lo, hi));
+    }
+    if (lo < ur5.min_q[j] || hi > ur5.max_q[j]) {
+      return InvalidArgument(Indexed("joint_limits", j),
+                             Format("limits [%g, %g] rad outside the arm's own [%g, %g] rad", lo,
+                                    hi, ur5.min_q[j], ur5.max_q[j]));
+    }
+  }
+  for (std::size_t i = 0; i < config.tool_parts.size(); ++i) {
+    const ToolPart& part = config.tool_parts[i];
+    const std::string field = Indexed("tool_parts", i);
+    if (MaybeError e = CheckPose(part.X_TP, field + ".X_TP")) return e;
+    if (!part.size_m.allFinite() || (part.size_m.array() < 0).any()) {
+      return InvalidArgument(field + ".size_m", "sizes must be finite and >= 0");
     }
   }
   const AxisAlignedBox& box = config.workspace_W;
@@ -261,7 +308,7 @@ MaybeError CheckTrajectory(const JointTrajectory& trajectory, const ArmSafetyCon
   if (q_current) {
     for (int j = 0; j < 6; ++j) {
       const double gap = std::abs(trajectory.front().q[j] - (*q_current)[j]);
-      if (!(gap <= kStartToleranceRad)) {
+      if (!(gap <= kTrajectoryStartToleranceRad)) {
         return InvalidArgument(Indexed(Indexed(field, 0) + ".q", j),
                                Format("starts %.4f rad away from the arm's current joints", gap));
       }

@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/arms/ur5_kinematics.h"
 #include "core/common/geometry.h"
@@ -34,19 +35,40 @@ inline constexpr MotionCaps kUrHardCaps{};
 // Componentwise minimum.
 MotionCaps TighterCaps(const MotionCaps& a, const MotionCaps& b);
 
+// A box fixed to the tool frame T: a part of the gripper or the object it
+// holds. Its 8 corners are checked like the tool centre.
+struct ToolPart {
+  std::string name;              // in messages: "gripper body", "finger", "held object"
+  Pose X_TP = Pose::Identity();  // the box centre and axes in T
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // full edge lengths, >= 0
+  // A held object may rest on the table where it was picked and placed: it is
+  // checked against the table top itself (less kRestingToleranceM), not the clearance.
+  bool rests_on_table = false;
+};
+
+// How far a held object's box (an estimate from the cloud) may dip into the table top.
+inline constexpr double kRestingToleranceM = 0.005;
+// The first waypoint of an executed trajectory is at most this far from the
+// arm's joints (per joint).
+inline constexpr double kTrajectoryStartToleranceRad = 1e-3;
+
 struct ArmSafetyConfig {
   Pose X_WBase = Pose::Identity();
-  UrJointLimits joint_limits;
-  AxisAlignedBox workspace_W;  // the tool centre must stay inside
+  UrJointLimits joint_limits;  // the cell's (within the UR5's own, UrJointLimits{})
+  AxisAlignedBox workspace_W;  // the tool centre and every tool part must stay inside
   double table_height_W_m = 0.0;
   double table_clearance_m = 0.01;
   Pose X_FT = Pose::Identity();  // tool centre in the flange frame
+  // Gripper body, fingers (and, while one is held, the object): checked along
+  // the whole path with the tool centre. Empty = the tool centre only.
+  std::vector<ToolPart> tool_parts;
   MotionCaps cell_caps;
   UrDhParameters dh = UrDhParameters::Ur5();
 };
 
-// Config-time validation: finite rigid poses, min_q < max_q, a non-empty
-// workspace box, clearance >= 0, and cell caps positive and not above `hard`
+// Config-time validation: finite rigid poses, min_q < max_q within the UR5's
+// own joint ranges, a non-empty workspace box, clearance >= 0, tool parts with
+// finite rigid poses and sizes >= 0, and cell caps positive and not above `hard`
 // (field "cell_caps.max_joint_speed_rad_s": "1.5 rad/s above the hard limit").
 MaybeError CheckArmSafetyConfig(const ArmSafetyConfig& config,
                                 const MotionCaps& hard = kUrHardCaps);
@@ -70,15 +92,22 @@ MaybeError CheckToolCentre(const ArmSafetyConfig& config, const Eigen::Vector3d&
 // The tool centre pose in W for joints q.
 Pose ToolPoseInWorld(const ArmSafetyConfig& config, const JointVector& q);
 
+// Every corner of every tool part for the tool pose X_WT inside the workspace
+// box and above the table (+ clearance unless the part rests on the table);
+// the message names the part and the corner.
+MaybeError CheckToolParts(const ArmSafetyConfig& config, const Pose& X_WT, const std::string& field,
+                          const std::string& where = "");
+
 // Every check a trajectory must pass before execution: at least one waypoint,
 // finite values, strictly increasing times (from >= 0), joints within limits,
 // the waypoint speeds qd and the finite-difference joint speeds and
 // accelerations (starting and ending at the given qd) within `caps`, the
-// tool-centre speed (from FK) within caps, and the tool centre inside the
-// workspace box and above table + clearance at every waypoint and at samples
-// interpolated between them (linear in joints, at most 0.01 rad apart). When
-// q_current is given, the first waypoint must be the arm's current joints
-// (within 1e-3 rad), so nothing jumps unchecked. `caps` should be
+// tool-centre speed (from FK) within caps, and the tool centre and every
+// corner of every tool part inside the workspace box and above table +
+// clearance at every waypoint and at samples interpolated between them (linear
+// in joints, at most 0.01 rad apart). When q_current is given, the first
+// waypoint must be the arm's current joints (within
+// kTrajectoryStartToleranceRad), so nothing jumps unchecked. `caps` should be
 // EffectiveCaps(config) (or tighter).
 MaybeError CheckTrajectory(const JointTrajectory& trajectory, const ArmSafetyConfig& config,
                            const MotionCaps& caps,

@@ -33,6 +33,12 @@ bool SameModTwoPi(const JointVector& a, const JointVector& b) {
   return true;
 }
 
+ArmSafetyConfig Holding(const ArmSafetyConfig& safety, const std::optional<ToolPart>& held) {
+  ArmSafetyConfig holding = safety;
+  if (held) holding.tool_parts.push_back(*held);
+  return holding;
+}
+
 class Planner {
  public:
   Planner(const PickJobSpec& job, const ArmSafetyConfig& safety)
@@ -59,20 +65,22 @@ class Planner {
   }
 
   Result<PickPlan> Plan(const Pose& X_WG, const std::optional<Pose>& place_W,
-                        const JointVector& q_now, const JointVector& q_pre, PickPlan plan) const {
+                        const std::optional<ToolPart>& held, const JointVector& q_now,
+                        const JointVector& q_pre, PickPlan plan) const {
+    const ArmSafetyConfig holding = Holding(safety_, held);
     Result<JointTrajectory> to_pre = PlanJointMove(q_now, q_pre, safety_, caps_, job_.speed_scale);
     if (!to_pre.ok()) return Named("pregrasp", to_pre.error());
     plan.to_pregrasp = std::move(to_pre).value();
-    if (MaybeError e = Check(plan.to_pregrasp, "pregrasp")) return *e;
+    if (MaybeError e = Check(plan.to_pregrasp, "pregrasp", q_now, safety_)) return *e;
 
-    Result<JointTrajectory> approach = Linear(plan.to_pregrasp.back().q, X_WG, "approach");
+    Result<JointTrajectory> approach = Linear(plan.to_pregrasp.back().q, X_WG, "approach", safety_);
     if (!approach.ok()) return approach.error();
     plan.approach = std::move(approach).value();
     plan.retreat = Reversed(plan.approach);
-    if (MaybeError e = Check(plan.retreat, "retreat")) return *e;
+    if (MaybeError e = Check(plan.retreat, "retreat", plan.approach.back().q, safety_)) return *e;
 
     Result<JointTrajectory> lift =
-        Linear(plan.approach.back().q, RaisedInWorld(X_WG, job_.lift_m), "lift");
+        Linear(plan.approach.back().q, RaisedInWorld(X_WG, job_.lift_m), "lift", holding);
     if (!lift.ok()) return lift.error();
     plan.lift = std::move(lift).value();
     if (!place_W) return plan;
@@ -89,12 +97,17 @@ class Planner {
         PlanJointMove(plan.lift.back().q, *q_above, safety_, caps_, job_.speed_scale);
     if (!to_above.ok()) return Named("place_above", to_above.error());
     plan.to_above_place = std::move(to_above).value();
-    if (MaybeError e = Check(plan.to_above_place, "place_above")) return *e;
-    Result<JointTrajectory> down = Linear(*q_above, *place_W, "place_down");
+    if (MaybeError e = Check(plan.to_above_place, "place_above", plan.lift.back().q, holding)) {
+      return *e;
+    }
+    Result<JointTrajectory> down =
+        Linear(plan.to_above_place.back().q, *place_W, "place_down", holding);
     if (!down.ok()) return down.error();
     plan.place_down = std::move(down).value();
     plan.place_up = Reversed(plan.place_down);
-    if (MaybeError e = Check(plan.place_up, "place_retreat")) return *e;
+    if (MaybeError e = Check(plan.place_up, "place_retreat", plan.place_down.back().q, safety_)) {
+      return *e;
+    }
     return plan;
   }
 
@@ -102,15 +115,17 @@ class Planner {
   static Error Named(const char* segment, const Error& error) {
     return InvalidArgument(segment, error.message);
   }
-  MaybeError Check(const JointTrajectory& t, const char* segment) const {
-    return CheckTrajectory(t, safety_, caps_, t.front().q, segment);
+  // From the joints the previous segment ends at (the arm's, for the first).
+  MaybeError Check(const JointTrajectory& t, const char* segment, const JointVector& q_from,
+                   const ArmSafetyConfig& safety) const {
+    return CheckTrajectory(t, safety, caps_, q_from, segment);
   }
-  // Planned and checked.
-  Result<JointTrajectory> Linear(const JointVector& q_from, const Pose& X_WT,
-                                 const char* segment) const {
+  // Planned from q_from and checked from it.
+  Result<JointTrajectory> Linear(const JointVector& q_from, const Pose& X_WT, const char* segment,
+                                 const ArmSafetyConfig& safety) const {
     Result<JointTrajectory> move = PlanLinearMove(q_from, X_WT, safety_, caps_, job_.speed_scale);
     if (!move.ok()) return Named(segment, move.error());
-    if (MaybeError e = Check(*move, segment)) return *e;
+    if (MaybeError e = Check(*move, segment, q_from, safety)) return *e;
     return move;
   }
 
@@ -120,6 +135,47 @@ class Planner {
 };
 
 }  // namespace
+
+ToolPart HeldObjectPart(const OrientedBox& box_W, const Pose& X_WG) {
+  ToolPart part;
+  part.name = "held object";
+  part.X_TP = X_WG.inverse() * box_W.X_FB;
+  part.size_m = box_W.size_m;
+  part.rests_on_table = true;
+  return part;
+}
+
+MaybeError CheckPickPlan(const PickPlan& plan, const JointVector& q_now,
+                         const ArmSafetyConfig& safety, const std::optional<ToolPart>& held) {
+  const MotionCaps caps = EffectiveCaps(safety);
+  const ArmSafetyConfig holding = Holding(safety, held);
+  struct Segment {
+    const JointTrajectory* trajectory;
+    const char* name;
+    const JointTrajectory* after;  // the segment it starts from; nullptr = the arm's joints
+    const ArmSafetyConfig* safety;
+  };
+  std::vector<Segment> segments = {{&plan.to_pregrasp, "pregrasp", nullptr, &safety},
+                                   {&plan.approach, "approach", &plan.to_pregrasp, &safety},
+                                   {&plan.retreat, "retreat", &plan.approach, &safety},
+                                   {&plan.lift, "lift", &plan.approach, &holding}};
+  if (plan.place) {
+    segments.push_back({&plan.to_above_place, "place_above", &plan.lift, &holding});
+    segments.push_back({&plan.place_down, "place_down", &plan.to_above_place, &holding});
+    segments.push_back({&plan.place_up, "place_retreat", &plan.place_down, &safety});
+  }
+  for (const Segment& segment : segments) {
+    if (segment.after != nullptr && segment.after->empty()) {
+      return InvalidArgument(segment.name, "follows an empty segment");
+    }
+    const JointVector& q_from = segment.after == nullptr ? q_now : segment.after->back().q;
+    if (MaybeError e =
+            CheckTrajectory(*segment.trajectory, *segment.safety, caps, q_from, segment.name)) {
+      return e;
+    }
+  }
+  return std::nullopt;
+}
 
 Result<PickPlan> PlanPick(const PickJobSpec& job, const Grasp& grasp, const JointVector& q_now,
                           const ArmSafetyConfig& safety, const GripperRange& gripper) {
@@ -157,9 +213,20 @@ Result<PickPlan> PlanPick(const PickJobSpec& job, const Grasp& grasp, const Join
     std::optional<Pose> place_W = job.place_W;
     if (place_W && turned) place_W = Pose(*place_W * half_turn);
     const Pose X_WT_pre = X_WG * Eigen::Translation3d(0, 0, -job.pregrasp_m);
+    std::optional<ToolPart> held;
+    if (job.object_box_W && grasp.object_id == job.object_box_id) {
+      held = HeldObjectPart(*job.object_box_W, X_WG);
+    }
     for (const JointVector& q_pre : planner.PregraspCandidates(X_WT_pre, q_now)) {
-      Result<PickPlan> plan = planner.Plan(X_WG, place_W, q_now, q_pre, base);
-      if (plan.ok()) return plan;
+      Result<PickPlan> plan = planner.Plan(X_WG, place_W, held, q_now, q_pre, base);
+      // Planned segment by segment; checked once more as one whole, in order.
+      if (plan.ok()) {
+        if (MaybeError e = CheckPickPlan(*plan, q_now, safety, held)) {
+          if (!first_error) first_error = *e;
+          continue;
+        }
+        return plan;
+      }
       if (!first_error) first_error = plan.error();
     }
   }

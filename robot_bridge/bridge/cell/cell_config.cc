@@ -1,11 +1,14 @@
 #include "robot_bridge/bridge/cell/cell_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include "core/arms/ur5_kinematics.h"
 
 namespace graspd::bridge {
 namespace {
@@ -37,6 +40,30 @@ MaybeError ReadVector3(const YAML::Node& node, const std::string& field, Eigen::
   } catch (const YAML::Exception&) {
     return InvalidArgument(field, "needs 3 numbers");
   }
+  return std::nullopt;
+}
+
+// A list of exactly N numbers.
+template <int N>
+MaybeError ReadNumbers(const YAML::Node& node, const std::string& field,
+                       Eigen::Matrix<double, N, 1>& out) {
+  if (!node) return std::nullopt;
+  if (!node.IsSequence() || node.size() != N) {
+    return InvalidArgument(field, "needs " + std::to_string(N) + " numbers");
+  }
+  try {
+    for (int i = 0; i < N; ++i) out[i] = node[i].as<double>();
+  } catch (const YAML::Exception&) {
+    return InvalidArgument(field, "needs " + std::to_string(N) + " numbers");
+  }
+  return std::nullopt;
+}
+
+MaybeError ReadJoints(const YAML::Node& node, const std::string& field, JointVector& out) {
+  Eigen::Matrix<double, 6, 1> q;
+  for (int i = 0; i < 6; ++i) q[i] = out[i];
+  if (MaybeError e = ReadNumbers<6>(node, field, q)) return e;
+  for (int i = 0; i < 6; ++i) out[i] = q[i];
   return std::nullopt;
 }
 
@@ -92,6 +119,7 @@ MaybeError ReadArm(const YAML::Node& node, const std::string& field, ArmCellConf
   };
   read("name", field + ".name", arm.name);
   read("model", field + ".model", arm.model);
+  read("auto_enable", field + ".auto_enable", arm.auto_enable);
   if (!e) e = ReadPose(node["base"], field + ".base", arm.X_WBase);
   if (const YAML::Node c = node["controller"]; c && !e) {
     e = Read(c, "host", field + ".controller.host", arm.controller_host);
@@ -114,6 +142,14 @@ MaybeError ReadArm(const YAML::Node& node, const std::string& field, ArmCellConf
     if (!e) e = Read(g, "host", field + ".gripper.host", arm.gripper_host);
     if (!e) e = Read(g, "port", field + ".gripper.port", arm.gripper_port);
     if (!e) e = Read(g, "tcp_offset_m", field + ".gripper.tcp_offset_m", arm.tcp_offset_m);
+    if (!e) e = ReadNumbers<2>(g["body_size_m"], field + ".gripper.body_size_m", arm.body_size_m);
+    if (!e) {
+      e = ReadNumbers<3>(g["finger_size_m"], field + ".gripper.finger_size_m", arm.finger_size_m);
+    }
+  }
+  if (const YAML::Node l = node["joint_limits"]; l && !e) {
+    e = ReadJoints(l["min_rad"], field + ".joint_limits.min_rad", arm.min_q_rad);
+    if (!e) e = ReadJoints(l["max_rad"], field + ".joint_limits.max_rad", arm.max_q_rad);
   }
   if (const YAML::Node w = node["workspace"]; w && !e) {
     e = ReadVector3(w["min"], field + ".workspace.min", arm.workspace_W.min_m);
@@ -147,7 +183,27 @@ MaybeError ReadArm(const YAML::Node& node, const std::string& field, ArmCellConf
 MaybeError ValidateCellConfig(const CellConfig& c) {
   if (c.robot_name.empty()) return InvalidArgument("robot_name", "is required");
   if (c.arms.empty()) return InvalidArgument("arms", "a cell needs at least one arm");
-  if (c.heartbeat_period_ms <= 0) return InvalidArgument("heartbeat_period_ms", "must be > 0");
+  if (!(c.max_heartbeat_timeout_ms > 0 &&
+        c.max_heartbeat_timeout_ms <= kHeartbeatTimeoutCeilingMs)) {
+    return InvalidArgument("max_heartbeat_timeout_ms",
+                           "must be in (0, " + std::to_string(kHeartbeatTimeoutCeilingMs) + "] ms");
+  }
+  if (c.heartbeat_period_ms <= 0 || 2 * c.heartbeat_period_ms > c.max_heartbeat_timeout_ms) {
+    return InvalidArgument("heartbeat_period_ms",
+                           "must be in (0, max_heartbeat_timeout_ms / 2] = (0, " +
+                               std::to_string(c.max_heartbeat_timeout_ms / 2) + "] ms");
+  }
+  if (!(c.max_watchdog_ms > kKeepalivePeriodMs && c.max_watchdog_ms <= kWatchdogCeilingMs)) {
+    return InvalidArgument("max_watchdog_ms", "must be in (" + std::to_string(kKeepalivePeriodMs) +
+                                                  ", " + std::to_string(kWatchdogCeilingMs) +
+                                                  "] ms");
+  }
+  if (c.reconnect_backoff_ms < 0 || c.reconnect_backoff_ms > 60'000) {
+    return InvalidArgument("reconnect_backoff_ms", "must be in [0, 60000] ms");
+  }
+  if (c.state_period_ms <= 0 || c.state_period_ms > 60'000) {
+    return InvalidArgument("state_period_ms", "must be in (0, 60000] ms");
+  }
   if (!(c.default_speed_scale > 0.0 && c.default_speed_scale <= 1.0)) {
     return InvalidArgument("default_speed_scale", "must be in (0, 1]");
   }
@@ -165,9 +221,31 @@ MaybeError ValidateCellConfig(const CellConfig& c) {
     if (a.model != "ur5" && a.model != "ur5e") {
       return InvalidArgument(f + ".model", "'" + a.model + "' is not ur5 or ur5e");
     }
-    if (a.watchdog_ms <= 0) {
+    if (a.watchdog_ms <= kKeepalivePeriodMs || a.watchdog_ms > c.max_watchdog_ms) {
       return InvalidArgument(f + ".external_control.watchdog_ms",
-                             "must be > 0 (0 would let the robot wait forever)");
+                             "must be in (" + std::to_string(kKeepalivePeriodMs) + ", " +
+                                 std::to_string(c.max_watchdog_ms) +
+                                 "] ms: above the bridge's keepalive period and at most the "
+                                 "cell's max_watchdog_ms (0 would let the robot wait forever)");
+    }
+    if (!a.body_size_m.allFinite() || (a.body_size_m.array() < 0).any() ||
+        (a.body_size_m.array() > 1.0).any()) {
+      return InvalidArgument(f + ".gripper.body_size_m", "sizes must be in [0, 1] m");
+    }
+    if (!a.finger_size_m.allFinite() || (a.finger_size_m.array() < 0).any() ||
+        (a.finger_size_m.array() > 0.5).any()) {
+      return InvalidArgument(f + ".gripper.finger_size_m", "sizes must be in [0, 0.5] m");
+    }
+    const UrJointLimits ur5;
+    for (int j = 0; j < 6; ++j) {
+      const std::string index = "[" + std::to_string(j) + "]";
+      if (!(a.min_q_rad[j] >= ur5.min_q[j] && a.min_q_rad[j] < a.max_q_rad[j] &&
+            a.max_q_rad[j] <= ur5.max_q[j])) {
+        return InvalidArgument(f + ".joint_limits.min_rad" + index,
+                               "min must be below max, both within the arm's own [" +
+                                   std::to_string(ur5.min_q[j]) + ", " +
+                                   std::to_string(ur5.max_q[j]) + "] rad");
+      }
     }
     if (!(a.tcp_offset_m >= 0.0 && a.tcp_offset_m < 0.5)) {
       return InvalidArgument(f + ".gripper.tcp_offset_m", "must be in [0, 0.5) m");
@@ -205,6 +283,8 @@ Result<CellConfig> ParseCellRoot(const YAML::Node& root) {
   read("table_height_m", c.table_height_m);
   read("table_clearance_m", c.table_clearance_m);
   read("heartbeat_period_ms", c.heartbeat_period_ms);
+  read("max_heartbeat_timeout_ms", c.max_heartbeat_timeout_ms);
+  read("max_watchdog_ms", c.max_watchdog_ms);
   read("reconnect_backoff_ms", c.reconnect_backoff_ms);
   read("state_period_ms", c.state_period_ms);
   read("default_speed_scale", c.default_speed_scale);
@@ -238,6 +318,14 @@ Result<CellConfig> ParseCellConfig(const std::string& yaml_text) {
   } catch (const YAML::Exception& e) {
     return InvalidArgument("cell", std::string("malformed: ") + e.what());
   }
+}
+
+int EffectiveHeartbeatTimeoutMs(const CellConfig& cell, std::uint64_t announced_ms, bool* clamped) {
+  const std::uint64_t most = static_cast<std::uint64_t>(cell.max_heartbeat_timeout_ms);
+  const std::uint64_t least = 2 * static_cast<std::uint64_t>(cell.heartbeat_period_ms);
+  if (clamped != nullptr) *clamped = announced_ms > most;
+  const std::uint64_t wanted = announced_ms == 0 ? most : announced_ms;
+  return static_cast<int>(std::max(least, std::min(wanted, most)));
 }
 
 Result<CellConfig> LoadCellConfig(const std::string& path) {

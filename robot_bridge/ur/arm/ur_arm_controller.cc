@@ -1,6 +1,8 @@
 #include "robot_bridge/ur/arm/ur_arm_controller.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "robot_bridge/ur/arm/ur_arm_state.h"
@@ -24,7 +26,31 @@ Error NotReady(std::string message) {
 bool IsRefusal(const Error& e) { return e.message.rfind("dashboard '", 0) == 0; }
 
 // Why Execute's watcher cancelled the motion.
-enum class CancelReason : int { kNone, kStopFlag, kStopCall, kProtectiveStop, kLinkLost };
+enum class CancelReason : int {
+  kNone,
+  kStopFlag,
+  kStopCall,
+  kProtectiveStop,
+  kSafetyStop,  // any other safety mode than NORMAL / REDUCED
+  kStale,       // no RTDE sample for 3 periods
+  kLinkLost,
+};
+
+bool MayMove(SafetyMode mode) {
+  return mode == SafetyMode::kNormal || mode == SafetyMode::kReduced;
+}
+
+Error Stopped() { return Error{ErrorCode::kCancelled, "", "stopped"}; }
+
+std::string Format(const char* format, double a, double b = 0, double c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), format, a, b, c);
+  return buf;
+}
+
+// Execute waits at most this long for a sample that shows the arm at the
+// trajectory's start (it may still settle from the previous motion).
+constexpr milliseconds kStartSettle{100};
 
 }  // namespace
 
@@ -117,12 +143,14 @@ std::string UrArmController::controller_version() {
 
 Result<UrState> UrArmController::WaitForState(const std::function<bool(const UrState&)>& done,
                                               Clock::time_point since, Clock::time_point deadline,
-                                              const std::string& what) {
+                                              const std::string& what,
+                                              const std::function<bool()>& stop) {
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
     const auto now = Clock::now();
     const bool fresh = latest_ && now - latest_at_ <= config_.state_max_age;
     if (fresh && latest_at_ > since && done(*latest_)) return *latest_;
+    if (stop && stop()) return Stopped();
     if (now >= deadline || stopping_) {
       std::string seen = !fresh ? (rtde_connected_ ? "no fresh RTDE state" : "RTDE not connected")
                                 : std::string("robot mode ") + RobotModeName(latest_->robot_mode) +
@@ -130,7 +158,7 @@ Result<UrState> UrArmController::WaitForState(const std::function<bool(const UrS
       return Error{ErrorCode::kDeadlineExceeded, "",
                    "timed out waiting for " + what + " (" + seen + ")"};
     }
-    sample_arrived_.wait_until(lock, std::min(deadline, now + milliseconds(50)));
+    sample_arrived_.wait_until(lock, std::min(deadline, now + milliseconds(stop ? 10 : 50)));
   }
 }
 
@@ -160,33 +188,46 @@ MaybeError UrArmController::StartProgram(Clock::time_point deadline) {
   return external_control_->WaitForRobot(std::max(left, milliseconds(0)));
 }
 
-MaybeError UrArmController::EnsureReady(milliseconds timeout) {
+MaybeError UrArmController::EnsureReady(const ReadyOptions& options,
+                                        const std::atomic<bool>& stop) {
+  stop_requested_.store(false);  // a Stop() from an earlier job is not this one's
+  const auto stopped = [&] { return stop.load() || stop_requested_.load(); };
   const auto start = Clock::now();
-  const auto deadline = start + timeout;
-  auto state = WaitForState([](const UrState&) { return true; }, start, deadline, "RTDE state");
+  const auto deadline = start + options.timeout;
+  auto state =
+      WaitForState([](const UrState&) { return true; }, start, deadline, "RTDE state", stopped);
   if (!state.ok()) return state.error();
   if (state->safety_mode == SafetyMode::kProtectiveStop) return NotReady("protective stop");
-  if (state->safety_mode != SafetyMode::kNormal && state->safety_mode != SafetyMode::kReduced) {
+  if (!MayMove(state->safety_mode)) {
     return NotReady(std::string("safety mode ") + SafetyModeName(state->safety_mode));
   }
   if (state->robot_mode != RobotMode::kRunning) {
+    if (!options.power_on) {
+      return NotReady(std::string("not RUNNING (robot mode ") + RobotModeName(state->robot_mode) +
+                      "): power it on and release the brakes at the pendant, or set "
+                      "auto_enable: true for this arm in the cell file");
+    }
     if (state->robot_mode != RobotMode::kIdle) {
+      if (stopped()) return Stopped();
       if (auto e = Dashboard([](DashboardClient& d) { return d.PowerOn(); })) return e;
       const auto powered_at = Clock::now();
       auto idle = WaitForState(
           [](const UrState& s) {
             return s.robot_mode == RobotMode::kIdle || s.robot_mode == RobotMode::kRunning;
           },
-          powered_at, deadline, "robot mode IDLE");
+          powered_at, deadline, "robot mode IDLE", stopped);
       if (!idle.ok()) return idle.error();
     }
+    // The last moment to keep the brakes applied: after this the arm can move.
+    if (stopped()) return Stopped();
     if (auto e = Dashboard([](DashboardClient& d) { return d.BrakeRelease(); })) return e;
     const auto released_at = Clock::now();
     auto running =
         WaitForState([](const UrState& s) { return s.robot_mode == RobotMode::kRunning; },
-                     released_at, deadline, "robot mode RUNNING");
+                     released_at, deadline, "robot mode RUNNING", stopped);
     if (!running.ok()) return running.error();
   }
+  if (stopped()) return Stopped();
   if (external_control_->robot_connected()) return std::nullopt;
   return StartProgram(deadline);
 }
@@ -201,20 +242,102 @@ MaybeError UrArmController::UnlockProtectiveStop(milliseconds timeout) {
   return std::nullopt;
 }
 
-MaybeError UrArmController::Execute(const JointTrajectory& trajectory,
-                                    const std::atomic<bool>& stop) {
-  if (!external_control_->robot_connected()) return NotReady("robot program not connected");
-  auto state = LatestUrState();
-  if (!state.ok()) return state.error();
+Clock::duration UrArmController::StaleAfter() const {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(3.0 / config_.rtde_frequency_hz));
+}
+
+MaybeError UrArmController::CheckStart(const JointTrajectory& trajectory) {
+  const JointVector& q0 = trajectory.front().q;
+  auto gap_of = [&](const UrState& s, int* worst) {
+    double gap = 0;
+    int at = 0;
+    for (int j = 0; j < 6; ++j) {
+      double g = std::abs(q0[j] - s.actual_q[j]);
+      if (!std::isfinite(g)) g = INFINITY;
+      if (g > gap) {
+        gap = g;
+        at = j;
+      }
+    }
+    if (worst != nullptr) *worst = at;
+    return gap;
+  };
+  // Joints read for this call: samples that arrived after it began (the arm
+  // may still be settling from the previous motion for a few of them).
+  const auto since = Clock::now();
+  auto state = WaitForState(
+      [&](const UrState& s) { return gap_of(s, nullptr) <= kTrajectoryStartToleranceRad; }, since,
+      since + kStartSettle, "the trajectory's start");
+  if (!state.ok()) {
+    state = WaitForState([](const UrState&) { return true; }, since, since + config_.state_max_age,
+                         "a fresh RTDE state");
+    if (!state.ok()) return NotReady(state.error().message);
+  }
   if (state->safety_mode == SafetyMode::kProtectiveStop) return NotReady("protective stop");
-  if (trajectory.empty()) return InvalidArgument("trajectory", "no waypoints");
+  if (!MayMove(state->safety_mode)) {
+    return NotReady(std::string("safety mode ") + SafetyModeName(state->safety_mode));
+  }
+  int worst = 0;
+  const double gap = gap_of(*state, &worst);
+  if (!(gap <= kTrajectoryStartToleranceRad)) {
+    return InvalidArgument("trajectory[0].q[" + std::to_string(worst) + "]",
+                           Format("starts %.4f rad from the arm's joints (at most %.4f rad); "
+                                  "nothing was sent",
+                                  gap, kTrajectoryStartToleranceRad));
+  }
+  // The program moves from the arm's joints to each point in its segment's
+  // duration: every one must be positive and within the caps.
+  const double cap = config_.caps.max_joint_speed_rad_s;
+  JointVector q_prev = state->actual_q;
+  double t_prev = 0;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    const JointTrajectoryPoint& point = trajectory[i];
+    const std::string at = "trajectory[" + std::to_string(i) + "]";
+    if (i == 0 && point.time_from_start_s == 0) continue;  // the start itself, not sent
+    const double dt = point.time_from_start_s - t_prev;
+    if (!std::isfinite(point.time_from_start_s) || !(dt > 0)) {
+      return InvalidArgument(at + ".time_from_start_s",
+                             "every point needs a positive duration after the previous one");
+    }
+    for (int j = 0; j < 6; ++j) {
+      const std::string q_field = at + ".q[" + std::to_string(j) + "]";
+      const double speed = std::abs(point.q[j] - q_prev[j]) / dt;
+      if (!std::isfinite(point.q[j]) || !std::isfinite(point.qd[j])) {
+        return InvalidArgument(q_field, "not finite");
+      }
+      if (speed > cap * (1 + 1e-6) || std::abs(point.qd[j]) > cap * (1 + 1e-6)) {
+        return InvalidArgument(
+            q_field, Format("joint speed %.3f rad/s over the segment above the cap %.3f rad/s",
+                            std::max(speed, std::abs(point.qd[j])), cap));
+      }
+    }
+    q_prev = point.q;
+    t_prev = point.time_from_start_s;
+  }
+  return std::nullopt;
+}
+
+MaybeError UrArmController::Execute(const JointTrajectory& input, const std::atomic<bool>& stop) {
+  if (!external_control_->robot_connected()) return NotReady("robot program not connected");
+  if (input.empty()) return InvalidArgument("trajectory", "no waypoints");
+  if (MaybeError e = CheckStart(input)) return e;
+  // Point 0 at t = 0 is where the arm is (checked above): the program starts
+  // its first segment there, so it is not sent (it would run as a bare movej
+  // at the controller's default speed).
+  const JointTrajectory trajectory(input.begin() + (input.front().time_from_start_s == 0 ? 1 : 0),
+                                   input.end());
+  if (trajectory.empty()) return std::nullopt;  // already there
   stop_requested_.store(false);
 
   std::atomic<bool> cancel{false};
   std::atomic<int> reason{static_cast<int>(CancelReason::kNone)};
   std::atomic<bool> finished{false};
+  SafetyMode seen_mode = SafetyMode::kNormal;  // written by the watcher before `cancel`
+  const Clock::duration stale_after = StaleAfter();
   // Watches the stop flags and RTDE while the motion runs; any of them
-  // cancels the trajectory on the robot.
+  // cancels the trajectory on the robot. No sample for 3 periods is as bad as
+  // no link: the motion would go on unseen.
   std::thread watcher([&] {
     std::unique_lock<std::mutex> lock(mu_);
     while (!finished.load()) {
@@ -225,8 +348,13 @@ MaybeError UrArmController::Execute(const JointTrajectory& trajectory,
         why = CancelReason::kStopCall;
       } else if (!rtde_connected_) {
         why = CancelReason::kLinkLost;
-      } else if (latest_ && latest_->safety_mode == SafetyMode::kProtectiveStop) {
+      } else if (!latest_ || Clock::now() - latest_at_ > stale_after) {
+        why = CancelReason::kStale;
+      } else if (latest_->safety_mode == SafetyMode::kProtectiveStop) {
         why = CancelReason::kProtectiveStop;
+      } else if (!MayMove(latest_->safety_mode)) {
+        why = CancelReason::kSafetyStop;
+        seen_mode = latest_->safety_mode;
       }
       if (why != CancelReason::kNone) {
         reason.store(static_cast<int>(why));
@@ -256,6 +384,15 @@ MaybeError UrArmController::Execute(const JointTrajectory& trajectory,
     case CancelReason::kStopCall:
       if (!confirmed) external_control_->StopMotion();
       return Error{ErrorCode::kCancelled, "", "stopped"};
+    case CancelReason::kSafetyStop:
+      external_control_->StopMotion();  // not only the controller's stop: ours too
+      return NotReady(std::string("safety mode ") + SafetyModeName(seen_mode));
+    case CancelReason::kStale:
+      external_control_->StopMotion();  // no state to watch the motion with
+      return NotReady(
+          "RTDE state stale: no sample for " +
+          std::to_string(std::chrono::duration_cast<milliseconds>(stale_after).count()) +
+          " ms (3 periods)");
     case CancelReason::kLinkLost:
       external_control_->StopMotion();  // no state to watch the motion with
       return NotReady("connection closed");

@@ -9,14 +9,23 @@
 // arrived in the last state_max_age (RTDE disconnected or silent). State():
 // the same sample as an ArmState (ToArmState, ur_arm_state.h). EnsureReady: fails with
 // "protective stop" while the controller reports one (a person must inspect
-// and unlock it), otherwise powers on and releases the brakes when the arm is
-// not RUNNING, waits for RUNNING over RTDE, and (re)starts the program when it
-// is not connected. Execute: kFailedPrecondition "robot program not
-// connected" before EnsureReady, "protective stop" when RTDE shows one during
-// the motion, "connection closed" when a link drops (the next EnsureReady
-// reconnects and restarts the program); kCancelled when `stop` fires or
-// Stop() is called (the arm is stopped); kDeadlineExceeded when the motion
-// does not finish within its duration + execute_margin.
+// and unlock it) and "safety mode <MODE>" in any mode but NORMAL / REDUCED;
+// an arm that is not RUNNING fails "not RUNNING (robot mode <MODE>) ..."
+// unless options.power_on, which powers on and releases the brakes (the stop
+// flag checked before each) and waits for RUNNING over RTDE; then (re)starts
+// the program when it is not connected. Execute: reads the joints afresh and
+// refuses (kInvalidArgument, nothing sent) a trajectory whose first waypoint
+// is more than kTrajectoryStartToleranceRad from them or with a segment
+// faster than config.caps; a first waypoint at t = 0 is the start itself and
+// is not sent, so every point goes out with a duration. Then
+// kFailedPrecondition "robot program not connected" before EnsureReady,
+// "protective stop" / "safety mode <MODE>" when RTDE shows a mode other than
+// NORMAL / REDUCED during the motion, "RTDE state stale ..." when no sample
+// arrived for 3 RTDE periods, "connection closed" when a link drops (the next
+// EnsureReady reconnects and restarts the program); in each case the motion
+// is stopped. kCancelled when `stop` fires or Stop() is called (the arm is
+// stopped); kDeadlineExceeded when the motion does not finish within its
+// duration + execute_margin.
 // Thread safety: State() and Stop() from any thread; EnsureReady and Execute
 // from one job thread at a time. Ownership: owns its clients and threads; the
 // destructor stops them.
@@ -33,6 +42,7 @@
 #include <thread>
 
 #include "robot_bridge/motion/arm_controller.h"
+#include "robot_bridge/motion/motion_limits.h"
 #include "robot_bridge/ur/dashboard/dashboard_client.h"
 #include "robot_bridge/ur/external_control/external_control.h"
 #include "robot_bridge/ur/rtde/rtde_client.h"
@@ -51,6 +61,9 @@ struct UrArmControllerConfig {
   std::chrono::milliseconds connect_timeout{1000};  // each connect and Dashboard reply
   std::chrono::milliseconds state_max_age{200};
   std::chrono::milliseconds execute_margin{5000};  // beyond the trajectory's own duration
+  // Execute refuses segments faster than these (the cell's caps when the
+  // bridge builds the arm; the UR5's own limits by default).
+  MotionCaps caps = kUrHardCaps;
 };
 
 class UrArmController : public graspd::ArmController {
@@ -66,7 +79,8 @@ class UrArmController : public graspd::ArmController {
   const std::string& name() const override { return config_.name; }
   Result<ArmState> State() override;
   Result<UrState> LatestUrState();
-  MaybeError EnsureReady(std::chrono::milliseconds timeout) override;
+  using ArmController::EnsureReady;
+  MaybeError EnsureReady(const ReadyOptions& options, const std::atomic<bool>& stop) override;
   MaybeError Execute(const JointTrajectory& trajectory, const std::atomic<bool>& stop) override;
   void Stop() override;
 
@@ -84,10 +98,16 @@ class UrArmController : public graspd::ArmController {
   void ReadStates();
   // The first sample received after `since` that satisfies `done`, before
   // the deadline (a sample from before `since` may predate a mode change).
+  // `stop` set → kCancelled "stopped".
   Result<UrState> WaitForState(const std::function<bool(const UrState&)>& done,
                                std::chrono::steady_clock::time_point since,
                                std::chrono::steady_clock::time_point deadline,
-                               const std::string& what);
+                               const std::string& what,
+                               const std::function<bool()>& stop = nullptr);
+  // Execute's checks against joints read for the call; nullopt when it may go.
+  MaybeError CheckStart(const JointTrajectory& trajectory);
+  // Older than this (3 RTDE periods), the latest sample no longer shows the arm.
+  std::chrono::steady_clock::duration StaleAfter() const;
   // Runs a Dashboard command, reconnecting once when the link was dropped.
   MaybeError Dashboard(const std::function<MaybeError(DashboardClient&)>& command);
   MaybeError StartProgram(std::chrono::steady_clock::time_point deadline);

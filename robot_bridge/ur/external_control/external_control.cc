@@ -1,8 +1,14 @@
 #include "robot_bridge/ur/external_control/external_control.h"
 
+#include <arpa/inet.h>
+#include <netdb.h>
+#include <netinet/in.h>
 #include <poll.h>
+#include <sys/socket.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 #include <vector>
 
@@ -30,6 +36,54 @@ bool PeerClosed(int fd) {
 
 Error ConnectionClosed() { return Error{ErrorCode::kFailedPrecondition, "", "connection closed"}; }
 
+// The numeric form of an address; IPv4-mapped IPv6 as plain IPv4, so that
+// either form of one peer compares equal.
+std::string Numeric(const sockaddr* address) {
+  char text[INET6_ADDRSTRLEN] = {};
+  if (address->sa_family == AF_INET) {
+    ::inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(address)->sin_addr, text,
+                sizeof(text));
+  } else if (address->sa_family == AF_INET6) {
+    const in6_addr& a = reinterpret_cast<const sockaddr_in6*>(address)->sin6_addr;
+    if (IN6_IS_ADDR_V4MAPPED(&a)) {
+      ::inet_ntop(AF_INET, &a.s6_addr[12], text, sizeof(text));
+    } else {
+      ::inet_ntop(AF_INET6, &a, text, sizeof(text));
+    }
+  }
+  return text;
+}
+
+// Every address `host` resolves to, numeric; empty when it does not resolve.
+std::vector<std::string> Resolve(const std::string& host) {
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  std::vector<std::string> addresses;
+  if (::getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0) return addresses;
+  for (const addrinfo* a = found; a != nullptr; a = a->ai_next) {
+    const std::string numeric = Numeric(a->ai_addr);
+    if (!numeric.empty() &&
+        std::find(addresses.begin(), addresses.end(), numeric) == addresses.end()) {
+      addresses.push_back(numeric);
+    }
+  }
+  ::freeaddrinfo(found);
+  return addresses;
+}
+
+const char* PortName(int port) {
+  switch (port) {
+    case 0:
+      return "reverse";
+    case 1:
+      return "trajectory";
+    default:
+      return "script-command";
+  }
+}
+
 }  // namespace
 
 ExternalControl::ExternalControl(const ExternalControlConfig& config) : config_(config) {}
@@ -45,6 +99,10 @@ Result<std::unique_ptr<ExternalControl>> ExternalControl::Listen(
                            "'" + config.robot_reachable_host + "' is not a host name or address");
   }
   std::unique_ptr<ExternalControl> control(new ExternalControl(config));
+  control->robot_addresses_ = Resolve(config.robot_host);
+  if (control->robot_addresses_.empty()) {
+    return InvalidArgument("robot_host", "'" + config.robot_host + "' does not resolve");
+  }
   auto reverse = net::TcpListener::Bind(config.listen_host, config.reverse_port);
   if (!reverse.ok()) return reverse.error();
   auto trajectory = net::TcpListener::Bind(config.listen_host, config.trajectory_port);
@@ -115,6 +173,15 @@ void ExternalControl::ServePort(Port port, net::TcpListener* listener) {
     }
     // A new connection replaces the current one (the program was restarted).
     Result<net::TcpStream> accepted = listener->Accept(current ? milliseconds(0) : kAcceptPoll);
+    std::string peer;
+    if (accepted.ok() && !FromRobot(*accepted, &peer)) {
+      // Not the robot: it must not take the link over (closed here, on scope exit).
+      std::fprintf(stderr,
+                   "graspd-bridge: external control: closed a connection to the %s port from %s "
+                   "(only the robot %s may connect)\n",
+                   PortName(static_cast<int>(port)), peer.c_str(), config_.robot_host.c_str());
+      continue;
+    }
     if (accepted.ok()) {
       auto stream = std::make_shared<net::TcpStream>(std::move(accepted).value());
       std::lock_guard<std::mutex> lock(mu_);
@@ -154,6 +221,18 @@ void ExternalControl::ServePort(Port port, net::TcpListener* listener) {
     }
   }
   if (current) current->Shutdown();
+}
+
+bool ExternalControl::FromRobot(const net::TcpStream& stream, std::string* peer) const {
+  sockaddr_storage address{};
+  socklen_t length = sizeof(address);
+  if (::getpeername(stream.fd(), reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    *peer = "an unknown address";
+    return false;
+  }
+  *peer = Numeric(reinterpret_cast<const sockaddr*>(&address));
+  return std::find(robot_addresses_.begin(), robot_addresses_.end(), *peer) !=
+         robot_addresses_.end();
 }
 
 void ExternalControl::KeepaliveLoop() {

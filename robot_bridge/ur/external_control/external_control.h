@@ -8,6 +8,9 @@
 //   trajectory (50003)     bridge → robot: trajectory points; robot → bridge:
 //                          one result per trajectory,
 //   script command (50004) bridge → robot: payload / tool voltage commands.
+// Only the robot may connect: a connection from any address that robot_host
+// does not resolve to is closed at once and logged (stderr), and the robot's
+// current connection stays.
 // When the watchdog lapses (graspd silent, SetKeepalive(false), network gone)
 // the program runs stopj, halts and closes its sockets; so does MODE_STOPPED
 // (StopMotion). To move again, send ControlScript() again and WaitForRobot.
@@ -31,6 +34,7 @@
 #include <span>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "core/common/result.h"
 #include "robot_bridge/motion/joint_trajectory.h"
@@ -43,6 +47,9 @@ struct ExternalControlConfig {
   std::string listen_host = "127.0.0.1";
   // The address the robot program connects back to (this machine as the robot sees it).
   std::string robot_reachable_host = "127.0.0.1";
+  // The robot controller (numeric or a name, resolved once by Listen): the
+  // only peer the three ports accept.
+  std::string robot_host = "127.0.0.1";
   // 0 = ephemeral (tests); read the bound ports back from the accessors.
   std::uint16_t reverse_port = 50001;
   std::uint16_t trajectory_port = 50003;
@@ -57,7 +64,8 @@ struct ExternalControlConfig {
 class ExternalControl {
  public:
   // Binds the three ports and starts the accept and keepalive threads.
-  // kInternal naming the address when a port is taken.
+  // kInternal naming the address when a port is taken; kInvalidArgument
+  // "robot_host" when it does not resolve.
   static Result<std::unique_ptr<ExternalControl>> Listen(const ExternalControlConfig& config);
   ~ExternalControl();
   ExternalControl(const ExternalControl&) = delete;
@@ -113,7 +121,11 @@ class ExternalControl {
   std::shared_ptr<net::TcpStream>& StreamFor(Port port);
   bool ConnectedLocked() const;
 
+  // Whether `stream`'s peer is one of robot_addresses_.
+  bool FromRobot(const net::TcpStream& stream, std::string* peer) const;
+
   const ExternalControlConfig config_;
+  std::vector<std::string> robot_addresses_;  // numeric, from robot_host
   std::uint16_t reverse_port_ = 0, trajectory_port_ = 0, script_command_port_ = 0;
   net::TcpListener reverse_listener_, trajectory_listener_, script_command_listener_;
 

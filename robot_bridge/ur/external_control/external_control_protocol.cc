@@ -147,9 +147,12 @@ Result<std::vector<std::uint8_t>> EncodeTrajectory(const JointTrajectory& trajec
     if (auto e = PutVector(JointVector{}, where + ".qdd", out + 48)) return *e;
     const double segment_s = point.time_from_start_s - previous_time_s;
     std::optional<std::int32_t> segment = Scaled(segment_s);
-    if (!segment || !(segment_s > 0 || (i == 0 && segment_s == 0))) {
+    // Every segment, the first included, needs a duration: the program runs a
+    // point without one as a bare movej at the controller's default speed.
+    if (!segment || !(segment_s > 0)) {
       return InvalidArgument(where + ".time_from_start_s",
-                             "not finite, not increasing, or more than 2147 s after the last");
+                             "not finite, not after the previous point (the first: after 0), or "
+                             "more than 2147 s after it");
     }
     bool has_velocity = false;
     for (double v : point.qd) has_velocity = has_velocity || v != 0;

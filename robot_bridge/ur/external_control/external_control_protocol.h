@@ -71,7 +71,9 @@ ReverseMessage DecodeReverseMessage(std::span<const std::uint8_t, kReverseMessag
 // All points of `trajectory`, kTrajectoryPointBytes each. Velocities all zero →
 // JOINT points (linear), otherwise JOINT_SPLINE (cubic). kInvalidArgument
 // ("trajectory", "points[i].q" ...) for an empty trajectory, too many points,
-// values that are not finite or do not fit, or times that do not increase.
+// values that are not finite or do not fit, or a point without a positive
+// duration (the first too: the program would run it as a bare movej at the
+// controller's default speed).
 Result<std::vector<std::uint8_t>> EncodeTrajectory(const JointTrajectory& trajectory);
 // One point; `time_from_start_s` accumulates segment durations across calls.
 // kInvalidArgument for an unknown point type or a negative duration.

@@ -69,6 +69,10 @@ SimulatedCell::SimulatedCell(std::vector<SimArmSpec> arms, void (*tune)(CellConf
     arm.max_joint_accel_rad_s2 = 30.0;
     arm.max_tool_speed_m_s = 2.0;
     arm.home_q = spec.initial_q;
+    // The simulated controllers start powered off, as a real one does after a
+    // boot; this bench cell lets the bridge power the chosen arm on (a real
+    // cell leaves that to a person at the pendant: auto_enable: false).
+    arm.auto_enable = true;
     cell_.arms.push_back(arm);
     ur_.push_back(std::move(ur).value());
     rg_.push_back(std::move(gripper).value());

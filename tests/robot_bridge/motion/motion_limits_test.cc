@@ -238,5 +238,81 @@ TEST(MotionLimitsTest, SpeedRequestsAboveTheCapsAreRefused) {
   EXPECT_NE(CheckSpeedRequest(1.5)->message.find("more than the caps allow"), std::string::npos);
 }
 
+// Finding 12: the gripper's parts and a held object, not only the tool
+// centre, must stay inside the workspace and above the table.
+TEST(CheckTrajectoryTest, ToolPartsAreCheckedLikeTheToolCentre) {
+  ArmSafetyConfig config = TestConfig();
+  const Pose X_WT = ToolPoseInWorld(config, kHome);
+  // The table just below the tool centre's clearance: the centre passes.
+  config.table_height_W_m = X_WT.translation().z() - config.table_clearance_m - 0.001;
+  const JointTrajectory still = {At(kHome, 0), At(kHome, 0.1)};
+  ASSERT_EQ(CheckTrajectory(still, config, EffectiveCaps(config), kHome), std::nullopt);
+
+  // A finger whose corner hangs 5 cm below the tool centre (in W).
+  ToolPart finger;
+  finger.name = "finger";
+  finger.X_TP.translation() = X_WT.linear().transpose() * Eigen::Vector3d(0, 0, -0.05);
+  config.tool_parts = {finger};
+  MaybeError low = CheckTrajectory(still, config, EffectiveCaps(config), kHome);
+  ASSERT_TRUE(low.has_value()) << "a finger 5 cm below the table's clearance passed";
+  EXPECT_EQ(low->field, "trajectory[0]");
+  EXPECT_NE(low->message.find("finger corner at z ="), std::string::npos) << low->message;
+  EXPECT_NE(low->message.find("below the table"), std::string::npos) << low->message;
+
+  // A gripper body poking out of the workspace box sideways.
+  config = TestConfig();
+  ToolPart body;
+  body.name = "gripper body";
+  body.size_m = Eigen::Vector3d(0.1, 0.1, 0.1);
+  body.X_TP.translation() =
+      X_WT.linear().transpose() * (Eigen::Vector3d(config.workspace_W.min_m.x() + 0.02, 0, 0) -
+                                   Eigen::Vector3d(X_WT.translation().x(), 0, 0));
+  config.tool_parts = {body};
+  MaybeError outside = CheckTrajectory(still, config, EffectiveCaps(config), kHome);
+  ASSERT_TRUE(outside.has_value());
+  EXPECT_NE(outside->message.find("gripper body corner"), std::string::npos) << outside->message;
+  EXPECT_NE(outside->message.find("outside the workspace box"), std::string::npos);
+}
+
+TEST(CheckTrajectoryTest, AHeldObjectMayRestOnTheTableButNotSinkIntoIt) {
+  ArmSafetyConfig config = TestConfig();
+  const Pose X_WT = ToolPoseInWorld(config, kHome);
+  const JointTrajectory still = {At(kHome, 0), At(kHome, 0.1)};
+  ToolPart object;
+  object.name = "held object";
+  object.rests_on_table = true;
+  object.size_m = Eigen::Vector3d(0.04, 0.04, 0.1);
+  auto with_bottom_at = [&](double z_W) {
+    // Box centre straight below the tool centre, its bottom face at z_W.
+    const Eigen::Vector3d centre_W(X_WT.translation().x(), X_WT.translation().y(), z_W + 0.05);
+    object.X_TP = X_WT.inverse() * Eigen::Translation3d(centre_W) * Pose(X_WT.linear());
+    config.tool_parts = {object};
+    return CheckTrajectory(still, config, EffectiveCaps(config), kHome);
+  };
+  EXPECT_EQ(with_bottom_at(0.0), std::nullopt) << "resting on the table is allowed";
+  EXPECT_EQ(with_bottom_at(-0.003), std::nullopt) << "within the resting tolerance";
+  MaybeError sunk = with_bottom_at(-0.02);
+  ASSERT_TRUE(sunk.has_value());
+  EXPECT_NE(sunk->message.find("held object corner at z ="), std::string::npos) << sunk->message;
+  EXPECT_NE(sunk->message.find("into the table"), std::string::npos) << sunk->message;
+}
+
+TEST(CheckArmSafetyConfigTest, CellJointLimitsMustLieWithinTheArmsOwn) {
+  ArmSafetyConfig config = TestConfig();
+  config.joint_limits.min_q[2] = -3.0;
+  config.joint_limits.max_q[2] = 3.0;
+  EXPECT_EQ(CheckArmSafetyConfig(config), std::nullopt);
+  config.joint_limits.max_q[2] = 3.5;  // the UR5's elbow turns at most ±π
+  MaybeError wide = CheckArmSafetyConfig(config);
+  ASSERT_TRUE(wide.has_value());
+  EXPECT_EQ(wide->field, "joint_limits[2]");
+  // Cell limits apply to every waypoint.
+  config = TestConfig();
+  config.joint_limits.max_q[2] = kHome[2] + 0.05;
+  MaybeError beyond = CheckTrajectory(ElbowMove(0.1, 1.0), config, EffectiveCaps(config), kHome);
+  ASSERT_TRUE(beyond.has_value());
+  EXPECT_NE(beyond->message.find("outside its limits"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace graspd

@@ -140,5 +140,59 @@ TEST(PlanPickTest, AnotherBranchIsUsedWhenTheNearestSweepsOutOfTheWorkspace) {
   EXPECT_EQ(CheckTrajectory(plan->to_pregrasp, safety, EffectiveCaps(safety), q_now), std::nullopt);
 }
 
+// Finding 4: the plan is checked as one chain from the arm's joints, not
+// each segment from its own first waypoint.
+TEST(CheckPickPlanTest, EverySegmentMustStartWhereThePreviousEnds) {
+  const ArmSafetyConfig safety = CellSafety();
+  PickJobSpec job;
+  job.place_W = TopDown({-0.3, -0.4, 0.06}, {1, 0, 0}).X_FG;
+  Result<PickPlan> plan =
+      PlanPick(job, TopDown({-0.5, -0.1, 0.05}, {1, 0, 0}), kHome, safety, GripperRange{});
+  ASSERT_TRUE(plan.ok()) << plan.error().ToString();
+  EXPECT_EQ(CheckPickPlan(*plan, kHome, safety, std::nullopt), std::nullopt);
+
+  // The arm is not where the plan starts.
+  JointVector moved = kHome;
+  moved[2] += 0.01;
+  MaybeError elsewhere = CheckPickPlan(*plan, moved, safety, std::nullopt);
+  ASSERT_TRUE(elsewhere.has_value());
+  EXPECT_EQ(elsewhere->field, "pregrasp[0].q[2]");
+
+  // A segment that jumps 0.01 rad from where the one before it ends.
+  for (JointTrajectoryPoint& point : plan->place_down) point.q[0] += 0.01;
+  MaybeError jump = CheckPickPlan(*plan, kHome, safety, std::nullopt);
+  ASSERT_TRUE(jump.has_value());
+  EXPECT_EQ(jump->field, "place_down[0].q[0]");
+  EXPECT_NE(jump->message.find("away from the arm's current joints"), std::string::npos);
+}
+
+// Finding 12: the held object's box is checked from the grasp to the place.
+TEST(PlanPickTest, TheHeldObjectMustNotBePlacedIntoTheTable) {
+  const ArmSafetyConfig safety = CellSafety();
+  const Grasp grasp = TopDown({-0.5, -0.1, 0.05}, {1, 0, 0});
+  PickJobSpec job;
+  OrientedBox box;  // 10 cm tall, standing on the table under the grasp
+  box.X_FB.translation() = Eigen::Vector3d(-0.5, -0.1, 0.05);
+  box.size_m = Eigen::Vector3d(0.04, 0.04, 0.10);
+  job.object_box_W = box;
+  job.object_box_id = grasp.object_id;
+  job.place_W = TopDown({-0.3, -0.4, 0.06}, {1, 0, 0}).X_FG;  // the box's bottom 1 cm up
+  const Result<PickPlan> ok = PlanPick(job, grasp, kHome, safety, GripperRange{0.01, 0.16, 3, 120});
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+
+  // The tool centre at 2 cm is above the 1 cm clearance, but the box held 5 cm
+  // below it would go 3 cm into the table.
+  job.place_W = TopDown({-0.3, -0.4, 0.02}, {1, 0, 0}).X_FG;
+  const Result<PickPlan> sunk =
+      PlanPick(job, grasp, kHome, safety, GripperRange{0.01, 0.16, 3, 120});
+  ASSERT_FALSE(sunk.ok()) << "the held object was planned 3 cm into the table";
+  EXPECT_EQ(sunk.error().field.rfind("place_down[", 0), 0u) << sunk.error().ToString();
+  EXPECT_NE(sunk.error().message.find("held object"), std::string::npos);
+
+  // Another object's box does not apply to this grasp.
+  job.object_box_id = grasp.object_id + 1;
+  EXPECT_TRUE(PlanPick(job, grasp, kHome, safety, GripperRange{0.01, 0.16, 3, 120}).ok());
+}
+
 }  // namespace
 }  // namespace graspd

@@ -27,7 +27,9 @@ class RecordingArm : public ArmController {
     state.program_running = true;
     return state;
   }
-  MaybeError EnsureReady(std::chrono::milliseconds) override { return std::nullopt; }
+  MaybeError EnsureReady(const ReadyOptions&, const std::atomic<bool>&) override {
+    return std::nullopt;
+  }
   MaybeError Execute(const JointTrajectory& trajectory, const std::atomic<bool>& stop) override {
     executed.push_back(trajectory);
     if (on_execute) on_execute(executed.size());

@@ -68,6 +68,16 @@ TEST(ExternalControlProtocol, UnencodableTrajectoriesAreRefused) {
   EXPECT_EQ(EncodeTrajectory(huge).error().code, ErrorCode::kInvalidArgument);
 }
 
+// Finding 4: the control program runs a point without a duration as a bare
+// movej at the controller's default speed; no such point may go out.
+TEST(ExternalControlProtocol, APointWithoutADurationIsRefused) {
+  JointTrajectory untimed(2);
+  untimed[1].time_from_start_s = 0.5;  // point 0 at t = 0
+  auto bytes = EncodeTrajectory(untimed);
+  ASSERT_FALSE(bytes.ok()) << "point 0 with t = 0 was encoded";
+  EXPECT_EQ(bytes.error().field, "points[0].time_from_start_s");
+}
+
 TEST(ExternalControlProtocol, ScriptCommandCarriesScaledValues) {
   const std::array<double, 4> payload{1.5, 0.0, 0.01, 0.05};
   const auto bytes = EncodeScriptCommand(ScriptCommand::kSetPayload, payload);
