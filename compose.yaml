@@ -16,8 +16,13 @@ x-graspd-image: &graspd-image
 services:
   graspd:
     <<: *graspd-image
-    command: ["graspd", "--config", "/opt/graspd/share/graspd/graspd.yaml"]
-    ports: ["50051:50051", "9464:9464"]
+    # The image's config is planning only; this simulated cell turns robot control
+    # on without TLS or tokens, which graspd allows on 0.0.0.0 only with
+    # --insecure-robot-control (logged on every start). The ports are published
+    # on the host's loopback only. A real cell: TLS + tokens (docs/security.md).
+    command: ["graspd", "--config", "/opt/graspd/share/graspd/graspd.yaml",
+              "--robot-enabled", "true", "--insecure-robot-control", "true"]
+    ports: ["127.0.0.1:50051:50051", "127.0.0.1:9464:9464"]
     healthcheck:
       test: ["CMD", "graspd-health-probe", "--address", "127.0.0.1:50051", "--timeout-ms", "3000"]
       interval: 5s

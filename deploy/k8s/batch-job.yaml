@@ -43,6 +43,12 @@ spec:
             - /opt/graspd/bin/graspctl
             - --server
             - dns:///graspd-headless.graspd.svc.cluster.local:50051
+            # graspd takes TLS + a token (role planner) only; the Secret graspd-batch-client
+            # holds ca.crt and token (docs/security.md "Kubernetes").
+            - --tls-ca
+            - /etc/graspd-client/ca.crt
+            - --token-file
+            - /etc/graspd-client/token
             - batch
             - --manifest
             - /etc/graspd-batch/real_clouds.yaml
@@ -73,6 +79,9 @@ spec:
             - name: manifest
               mountPath: /etc/graspd-batch
               readOnly: true
+            - name: client
+              mountPath: /etc/graspd-client
+              readOnly: true
             - name: data
               mountPath: /data
               readOnly: true
@@ -82,6 +91,10 @@ spec:
         - name: manifest
           configMap:
             name: graspd-batch-manifest
+        - name: client
+          secret:
+            secretName: graspd-batch-client
+            defaultMode: 0440
         - name: data
           persistentVolumeClaim:
             claimName: graspd-data

@@ -1,8 +1,11 @@
 # graspd replicas. Clients spread calls over them with client-side round robin
 # through the headless Service (service-headless.yaml):
 #   graspctl --server dns:///graspd-headless.graspd.svc.cluster.local:50051 ...
-# Probes are Kubernetes' native gRPC probes on grpc.health.v1.Health (graspd
-# answers SERVING once started and NOT_SERVING while it drains on SIGTERM).
+# Probes run graspd-health-probe on grpc.health.v1.Health over TLS (Kubernetes'
+# native gRPC probes cannot speak TLS); graspd answers SERVING once started and
+# NOT_SERVING while it drains on SIGTERM. TLS and tokens come from the Secrets
+# graspd-tls (tls.crt, tls.key, ca.crt) and graspd-tokens (tokens.yaml), made as
+# docs/security.md "Kubernetes" shows; netpol.yaml limits who may connect.
 apiVersion: apps/v1
 kind: Deployment
 metadata:
@@ -38,6 +41,9 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
         runAsGroup: 10001
+        # Secret files are root:10001 0440: readable by graspd through the group
+        # only (graspd accepts group read on root-owned secret files, nothing else).
+        fsGroup: 10001
         seccompProfile:
           type: RuntimeDefault
       containers:
@@ -45,7 +51,7 @@ spec:
           image: graspd:latest
           imagePullPolicy: IfNotPresent
           # The image's entrypoint (tini) stays; these replace its CMD.
-          args: ["/opt/graspd/bin/graspd", "--config", "/etc/graspd/graspd.yaml"]
+          args: ["/opt/graspd/bin/graspd", "--config", "/etc/graspd/config/graspd.yaml"]
           ports:
             - name: grpc
               containerPort: 50051
@@ -54,18 +60,29 @@ spec:
               containerPort: 9464
               protocol: TCP
           startupProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["/opt/graspd/bin/graspd-health-probe", "--address", "127.0.0.1:50051",
+                        "--tls-ca", "/etc/graspd/tls/ca.crt",
+                        "--tls-server-name", "graspd-headless.graspd.svc.cluster.local",
+                        "--timeout-ms", "3000"]
             periodSeconds: 2
+            timeoutSeconds: 5
             failureThreshold: 30   # up to 60 s to load models and start
           readinessProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["/opt/graspd/bin/graspd-health-probe", "--address", "127.0.0.1:50051",
+                        "--tls-ca", "/etc/graspd/tls/ca.crt",
+                        "--tls-server-name", "graspd-headless.graspd.svc.cluster.local",
+                        "--timeout-ms", "3000"]
             periodSeconds: 5
+            timeoutSeconds: 5
             failureThreshold: 2
           livenessProbe:
-            grpc:
-              port: 50051
+            exec:
+              command: ["/opt/graspd/bin/graspd-health-probe", "--address", "127.0.0.1:50051",
+                        "--tls-ca", "/etc/graspd/tls/ca.crt",
+                        "--tls-server-name", "graspd-headless.graspd.svc.cluster.local",
+                        "--timeout-ms", "3000"]
             periodSeconds: 10
             timeoutSeconds: 5
             failureThreshold: 3
@@ -83,9 +100,23 @@ spec:
               drop: ["ALL"]
           volumeMounts:
             - name: config
-              mountPath: /etc/graspd
+              mountPath: /etc/graspd/config
+              readOnly: true
+            - name: tls
+              mountPath: /etc/graspd/tls
+              readOnly: true
+            - name: tokens
+              mountPath: /etc/graspd/auth
               readOnly: true
       volumes:
         - name: config
           configMap:
             name: graspd-config
+        - name: tls
+          secret:
+            secretName: graspd-tls
+            defaultMode: 0440
+        - name: tokens
+          secret:
+            secretName: graspd-tokens
+            defaultMode: 0440

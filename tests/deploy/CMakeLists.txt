@@ -1,4 +1,4 @@
 # deploy/: the Kubernetes manifests checked against the code they run.
 find_package(yaml-cpp REQUIRED)
 graspd_test(k8s_manifests_test SOURCES k8s_manifests_test.cc
-            DEPS graspd_server_config graspd_graspctl yaml-cpp)
+            DEPS graspd_server_config graspd_server_security graspd_graspctl yaml-cpp)

@@ -17,6 +17,7 @@
 #include "client/graspctl/batch_shard.h"
 #include "server/config/config_loader.h"
 #include "server/config/server_config.h"
+#include "server/security/listen_exposure.h"
 #include "tests/support/test_data.h"
 
 namespace graspd {
@@ -63,6 +64,20 @@ std::string MountOf(const YAML::Node& pod_spec, const YAML::Node& container, con
   return "";
 }
 
+// The mountPath of the Secret volume `secret_name` in `container`, or "".
+std::string SecretMountOf(const YAML::Node& pod_spec, const YAML::Node& container,
+                          const std::string& secret_name) {
+  for (const YAML::Node& v : pod_spec["volumes"]) {
+    if (!v["secret"] || v["secret"]["secretName"].as<std::string>() != secret_name) continue;
+    for (const YAML::Node& m : container["volumeMounts"]) {
+      if (m["name"].as<std::string>() == v["name"].as<std::string>()) {
+        return m["mountPath"].as<std::string>();
+      }
+    }
+  }
+  return "";
+}
+
 class K8sManifestsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -78,8 +93,8 @@ class K8sManifestsTest : public ::testing::Test {
         objects_[kind] = doc;
       }
     }
-    for (const char* kind :
-         {"Namespace", "ConfigMap", "Deployment", "Service", "HorizontalPodAutoscaler", "Job"}) {
+    for (const char* kind : {"Namespace", "ConfigMap", "Deployment", "Service",
+                             "HorizontalPodAutoscaler", "Job", "NetworkPolicy"}) {
       ASSERT_TRUE(objects_.contains(kind)) << "missing " << kind;
     }
   }
@@ -87,6 +102,10 @@ class K8sManifestsTest : public ::testing::Test {
   const YAML::Node& Get(const std::string& kind) { return objects_.at(kind); }
   YAML::Node DeploymentContainer() {
     return Get("Deployment")["spec"]["template"]["spec"]["containers"][0];
+  }
+  std::string SecretMount(const std::string& secret_name) {
+    return SecretMountOf(Get("Deployment")["spec"]["template"]["spec"], DeploymentContainer(),
+                         secret_name);
   }
 
   // The Deployment's args through ParseServerCommandLine, with --config
@@ -134,9 +153,19 @@ TEST_F(K8sManifestsTest, DeploymentPortsProbesAndConfig) {
   EXPECT_EQ(NamedPort(container, "metrics"), PortOf(config.metrics.listen_address));
   EXPECT_EQ(NamedPort(container, "metrics"), 9464);
 
+  // Kubernetes' gRPC probes cannot speak TLS: graspd-health-probe over TLS on the gRPC port.
   for (const char* probe : {"startupProbe", "readinessProbe", "livenessProbe"}) {
-    ASSERT_TRUE(container[probe]["grpc"]) << probe << " is not a gRPC probe";
-    EXPECT_EQ(container[probe]["grpc"]["port"].as<int>(), grpc) << probe;
+    const std::vector<std::string> command = Strings(container[probe]["exec"]["command"]);
+    ASSERT_FALSE(command.empty()) << probe << " is not an exec probe";
+    EXPECT_EQ(command[0], "/opt/graspd/bin/graspd-health-probe") << probe;
+    const auto flag = [&command](const std::string& name) {
+      for (std::size_t i = 0; i + 1 < command.size(); ++i) {
+        if (command[i] == name) return command[i + 1];
+      }
+      return std::string();
+    };
+    EXPECT_EQ(PortOf(flag("--address")), grpc) << probe;
+    EXPECT_TRUE(flag("--tls-ca").starts_with(SecretMount("graspd-tls") + "/")) << probe;
   }
   const YAML::Node pod = Get("Deployment")["spec"]["template"]["spec"];
   EXPECT_GT(pod["terminationGracePeriodSeconds"].as<int>() * 1000, config.drain_timeout_ms);
@@ -145,6 +174,44 @@ TEST_F(K8sManifestsTest, DeploymentPortsProbesAndConfig) {
   EXPECT_FALSE(container["securityContext"]["allowPrivilegeEscalation"].as<bool>());
   EXPECT_TRUE(container["resources"]["requests"]["cpu"]);  // the HPA's utilisation needs it
   EXPECT_TRUE(container["resources"]["limits"]["memory"]);
+}
+
+// The pod network is shared: graspd there is planning only, with TLS and tokens
+// from Secrets that only graspd's group can read, and a NetworkPolicy in front.
+TEST_F(K8sManifestsTest, GraspdOnThePodNetworkHasTlsTokensAndNoRobotControl) {
+  const server::ServerConfig config = EffectiveServerConfig();
+  EXPECT_FALSE(config.robot.enabled) << "replicas behind an HPA cannot host robot cells";
+  EXPECT_FALSE(config.insecure_robot_control);
+  EXPECT_EQ(server::CheckListenExposure(config), std::nullopt)
+      << server::CheckListenExposure(config)->ToString();
+  const std::string tls = SecretMount("graspd-tls");
+  const std::string auth = SecretMount("graspd-tokens");
+  ASSERT_FALSE(tls.empty());
+  ASSERT_FALSE(auth.empty());
+  EXPECT_EQ(config.tls.cert_file, tls + "/tls.crt");
+  EXPECT_EQ(config.tls.key_file, tls + "/tls.key");
+  EXPECT_EQ(config.auth.tokens_file, auth + "/tokens.yaml");
+  const YAML::Node pod = Get("Deployment")["spec"]["template"]["spec"];
+  EXPECT_EQ(pod["securityContext"]["fsGroup"].as<int>(),
+            pod["securityContext"]["runAsGroup"].as<int>());
+  for (const YAML::Node& v : pod["volumes"]) {
+    if (!v["secret"]) continue;
+    // No bits for others: graspd refuses secret files others can read.
+    EXPECT_EQ(v["secret"]["defaultMode"].as<int>() & 07, 0) << v["name"].as<std::string>();
+  }
+  const YAML::Node policy = Get("NetworkPolicy")["spec"];
+  const YAML::Node labels = Get("Deployment")["spec"]["template"]["metadata"]["labels"];
+  for (const auto& kv : policy["podSelector"]["matchLabels"]) {
+    EXPECT_EQ(labels[kv.first.as<std::string>()].as<std::string>(""), kv.second.as<std::string>());
+  }
+  EXPECT_EQ(Strings(policy["policyTypes"]), std::vector<std::string>{"Ingress"});
+  bool grpc_rule = false;
+  for (const YAML::Node& rule : policy["ingress"]) {
+    for (const YAML::Node& p : rule["ports"]) {
+      if (p["port"].as<std::string>() == "grpc") grpc_rule = true;
+    }
+  }
+  EXPECT_TRUE(grpc_rule);
 }
 
 TEST_F(K8sManifestsTest, HeadlessServiceSelectsTheDeployment) {
@@ -189,9 +256,24 @@ TEST_F(K8sManifestsTest, IndexedJobRunsTheBatchCommandSharded) {
   EXPECT_LE(job["parallelism"].as<int>(), completions);
   const YAML::Node pod = job["template"]["spec"];
   const YAML::Node container = pod["containers"][0];
-  const std::vector<std::string> args = Strings(container["args"]);
+  std::vector<std::string> args = Strings(container["args"]);
   ASSERT_FALSE(args.empty());
   EXPECT_EQ(args[0], "/opt/graspd/bin/graspctl");
+  // TLS and the token come from the Secret graspd-batch-client; the parser reads
+  // them, so stand-ins (a PEM-looking CA, a 0600 token) replace the mounted paths.
+  const std::string client_mount = SecretMountOf(pod, container, "graspd-batch-client");
+  ASSERT_FALSE(client_mount.empty()) << "the Job does not mount graspd-batch-client";
+  const fs::path ca = fs::path(::testing::TempDir()) / "k8s_ca.crt";
+  const fs::path token = fs::path(::testing::TempDir()) / "k8s_token";
+  std::ofstream(ca) << "-----BEGIN CERTIFICATE-----\n";
+  std::ofstream(token) << "planner-token-0123456789\n";
+  fs::permissions(token, fs::perms::owner_read | fs::perms::owner_write);
+  for (std::size_t i = 1; i + 1 < args.size(); ++i) {
+    if (args[i] == "--tls-ca" || args[i] == "--token-file") {
+      EXPECT_TRUE(args[i + 1].starts_with(client_mount + "/")) << args[i + 1];
+      args[i + 1] = (args[i] == "--tls-ca" ? ca : token).string();
+    }
+  }
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
   graspctl::ParseOutcome parsed =
@@ -199,6 +281,8 @@ TEST_F(K8sManifestsTest, IndexedJobRunsTheBatchCommandSharded) {
   ASSERT_TRUE(parsed.args) << parsed.message;
   const graspctl::GraspctlArgs& a = *parsed.args;
   EXPECT_EQ(a.command, graspctl::Command::kBatch);
+  EXPECT_TRUE(a.connection.tls.enabled);
+  EXPECT_FALSE(a.connection.token.empty());
 
   // dns:/// on the headless Service's name and gRPC port: round robin over the pods.
   const YAML::Node service = Get("Service");
