@@ -45,3 +45,16 @@ if(GRASPD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
   message(STATUS "graspd: libFuzzer coverage instrumentation on (-fsanitize=fuzzer-no-link)")
 endif()
+
+# GRASPD_TSAN=ON (clang): ThreadSanitizer instead of ASan/UBSan (they cannot be combined), for the
+# concurrency tests of the robot service and the bridge (scripts/tsan_test.sh builds only those).
+# Debian's gRPC and protobuf are not instrumented: tools/sanitizers/tsan.supp says what that means.
+option(GRASPD_TSAN "Build graspd with ThreadSanitizer (clang; not with GRASPD_SANITIZE)" OFF)
+if(GRASPD_TSAN)
+  if(GRASPD_SANITIZE)
+    message(FATAL_ERROR "GRASPD_TSAN and GRASPD_SANITIZE (ASan) cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -gline-tables-only -O1)
+  add_link_options(-fsanitize=thread)
+  message(STATUS "graspd: ThreadSanitizer on")
+endif()

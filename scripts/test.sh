@@ -7,16 +7,18 @@
 #   - the whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer in
 #     build-sanitize/ (scripts/sanitize_test.sh; clang, which also instruments for libFuzzer),
 #   - every libFuzzer target for FUZZ_SECONDS on its committed corpus, from that same build
-#     (scripts/fuzz_test.sh).
+#     (scripts/fuzz_test.sh),
+#   - the concurrency tests of the robot service and the bridge under ThreadSanitizer, only their
+#     targets, in build-tsan/ (scripts/tsan_test.sh).
 # Usage: scripts/test.sh [extra ctest args for the native suite]
-# GRASPD_TEST_STAGES picks stages (default all: "native container sanitize fuzz").
+# GRASPD_TEST_STAGES picks stages (default all: "native container sanitize fuzz tsan").
 # The sanitized build (a second whole build, clang) runs at low priority (nice 15) beside the container
 # stage, which mostly waits on apt and podman; the sanitized suite and the fuzzers run after it. (Not
 # beside the native suite: that doubled the suite's 220 s and saved the build about as much.)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-STAGES="${GRASPD_TEST_STAGES:-native container sanitize fuzz}"
+STAGES="${GRASPD_TEST_STAGES:-native container sanitize fuzz tsan}"
 "$ROOT/scripts/setup.sh"
 # ccache (CMakeLists.txt GRASPD_CCACHE) keeps its objects outside the clone; sized for both builds.
 export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-8G}"
@@ -99,6 +101,11 @@ if has_stage fuzz; then
   GRASPD_FUZZ_BUILD_DIR="$SANITIZE_BUILD" JOBS="$JOBS" FUZZ_SECONDS="${FUZZ_SECONDS:-10}" \
     "$ROOT/scripts/fuzz_test.sh"
   stage_done fuzz
+fi
+if has_stage tsan; then
+  echo "[test] tsan"
+  GRASPD_TSAN_BUILD_DIR="${GRASPD_TSAN_BUILD_DIR:-$ROOT/build-tsan}" "$ROOT/scripts/tsan_test.sh"
+  stage_done tsan
 fi
 command -v ccache >/dev/null && ccache --show-stats 2>/dev/null | grep -E "Hits|Misses|Cache size" || true
 echo "[test] all stages passed: $STAGES"
