@@ -13,6 +13,9 @@ pregrasp_m: 0.08
 arms:
   - name: arm
     model: ur5
+    # The simulated controller starts powered off; this demo cell lets the bridge power it on
+    # and release the brakes (a real cell leaves that to the pendant: auto_enable: false).
+    auto_enable: true
     base: {position: [0.0, -0.45, 0.0], rpy_deg: [0, 0, 0]}
     controller: {host: ur-sim, rtde_port: 30004, dashboard_port: 29999, script_port: 30002}
     external_control:

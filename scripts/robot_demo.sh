@@ -71,6 +71,7 @@ for arm in left right; do
   ARMS+="
   - name: $arm
     model: ur5
+    auto_enable: true  # the simulated controllers start powered off; the demo lets the bridge enable them
     base: {position: ${BASE[$arm]}, rpy_deg: [0, 0, ${YAW[$arm]}]}
     controller: {host: 127.0.0.1, rtde_port: $(port_of rtde "$ready"), dashboard_port: $(port_of dashboard "$ready"), script_port: $(port_of secondary "$ready")}
     external_control: {listen_host: 127.0.0.1, robot_reachable_host: 127.0.0.1, reverse_port: $(free_port), trajectory_port: $(free_port), script_command_port: $(free_port), watchdog_ms: $WATCHDOG_MS}
