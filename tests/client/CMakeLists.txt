@@ -64,3 +64,6 @@ if(TARGET graspd_server_lib)
   graspd_test(client_channel_round_robin_test SOURCES client_channel_round_robin_test.cc
               DEPS graspd_client graspd_server_test_support)
 endif()
+
+# The C++ client never sends a token in plaintext to a network address.
+graspd_test(client_token_transport_test SOURCES client_token_transport_test.cc DEPS graspd_client)
