@@ -56,6 +56,12 @@ ArmSafetyConfig MakeArmSafetyConfig(const ArmCellConfig& arm, const CellConfig& 
 
 Result<std::unique_ptr<BridgeArm>> MakeUrBridgeArm(const ArmCellConfig& arm,
                                                    const CellConfig& cell) {
+  // As ValidateCellConfig: a cell built in code must not reach ExternalControl's CHECK.
+  if (arm.watchdog_ms <= kKeepalivePeriodMs) {
+    return InvalidArgument("external_control.watchdog_ms", "must be above the bridge's " +
+                                                               std::to_string(kKeepalivePeriodMs) +
+                                                               " ms keepalive period");
+  }
   auto bridge_arm = std::make_unique<BridgeArm>();
   bridge_arm->config = arm;
   bridge_arm->safety = MakeArmSafetyConfig(arm, cell);

@@ -25,6 +25,9 @@ graspd_test(bridge_tls_test SOURCES bridge_tls_test.cc
             DEPS graspd_bridge_app graspd_server_test_support graspd_sim_ur_controller
                  graspd_sim_grippers graspd_test_certificates)
 
+# A cell entry as a bridge arm: the safety envelope, the controller settings.
+graspd_test(bridge_arm_test SOURCES bridge_arm_test.cc DEPS graspd_bridge_app)
+
 # RunPickJob on bridge arms against the UR and gripper simulators: readying.
 graspd_test(bridge_pick_job_runner_test SOURCES pick_job_runner_test.cc
             DEPS graspd_bridge_app graspd_sim_ur_controller graspd_sim_grippers)
