@@ -42,9 +42,21 @@ TEST(MethodAccessTest, RolesTable) {
 
 class TokenAuthorizerTest : public ::testing::Test {
  protected:
-  TokenAuthorizer authorizer_{{{"planner-1", "planner-token-0123456789", {Role::kPlanner}},
-                               {"cell-1-bridge", "bridge-token-0123456789", {Role::kBridge}}}};
+  TokenAuthorizer authorizer_{
+      {{"planner-1", "planner-token-0123456789", {Role::kPlanner}, std::nullopt},
+       {"cell-1-bridge",
+        "bridge-token-0123456789",
+        {Role::kBridge},
+        std::vector<std::string>{"cell-1"}}}};
 };
+
+TEST_F(TokenAuthorizerTest, AValidTokensRobotsComeWithTheDecision) {
+  const AuthDecision bridge =
+      authorizer_.Check("/graspd.v1.RobotService/Attach", "Bearer bridge-token-0123456789");
+  EXPECT_EQ(bridge.verdict, AuthVerdict::kAllowed);
+  EXPECT_EQ(bridge.robots, std::vector<std::string>{"cell-1"});
+  EXPECT_EQ(authorizer_.Check(kPlan, "Bearer planner-token-0123456789").robots, std::nullopt);
+}
 
 TEST_F(TokenAuthorizerTest, Verdicts) {
   AuthDecision d = authorizer_.Check(kPlan, "Bearer planner-token-0123456789");
