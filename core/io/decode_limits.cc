@@ -1,5 +1,7 @@
 #include "core/io/decode_limits.h"
 
+#include "core/io/image_header.h"
+
 namespace graspd {
 
 MaybeError CheckDeclaredPoints(std::uint64_t points, const DecodeLimits& limits,
@@ -18,6 +20,13 @@ MaybeError CheckDeclaredPixels(std::uint32_t width, std::uint32_t height,
                field + " declares " + std::to_string(width) + "x" + std::to_string(height) + " = " +
                    std::to_string(pixels) + " pixels, more than the " +
                    std::to_string(limits.max_pixels) + " allowed per image"};
+}
+
+MaybeError CheckEncodedImagePixels(std::string_view png_or_jpeg, const DecodeLimits& limits,
+                                   const std::string& field) {
+  io_internal::ImageSize size;
+  if (!io_internal::SniffImageSize(png_or_jpeg, size)) return std::nullopt;
+  return CheckDeclaredPixels(size.width, size.height, limits, field);
 }
 
 MaybeError AdmitDecode(std::uint64_t decoded_bytes, const DecodeLimits& limits) {

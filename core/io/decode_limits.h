@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "core/common/result.h"
 
@@ -39,6 +40,11 @@ MaybeError CheckDeclaredPoints(std::uint64_t points, const DecodeLimits& limits,
 // limits.max_pixels.
 MaybeError CheckDeclaredPixels(std::uint32_t width, std::uint32_t height,
                                const DecodeLimits& limits, const std::string& field);
+// CheckDeclaredPixels on the size a PNG (IHDR) or JPEG (SOFn) header declares,
+// read without decoding; nothing when the bytes are neither (the decoder then
+// reports them).
+MaybeError CheckEncodedImagePixels(std::string_view png_or_jpeg, const DecodeLimits& limits,
+                                   const std::string& field);
 // limits.admit(decoded_bytes) when set, else nothing.
 MaybeError AdmitDecode(std::uint64_t decoded_bytes, const DecodeLimits& limits);
 

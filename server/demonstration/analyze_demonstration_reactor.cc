@@ -13,7 +13,8 @@ constexpr char kMethod[] = "/graspd.v1.DemonstrationService/AnalyzeDemonstration
 AnalyzeDemonstrationReactor::AnalyzeDemonstrationReactor(ServiceContext& service,
                                                          const DemonstrationLimits& limits,
                                                          grpc::CallbackServerContext* context)
-    : StrandStreamReactor(service, context, kMethod), stream_(limits) {}
+    : StrandStreamReactor(service, context, kMethod),
+      stream_(limits, static_cast<std::uint64_t>(service.config.limits.max_decoded_pixels)) {}
 
 MaybeError AnalyzeDemonstrationReactor::End() {
   std::int64_t frames = 0;

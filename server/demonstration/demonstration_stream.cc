@@ -42,6 +42,9 @@ MaybeError DemonstrationStream::Handle(const v1::AnalyzeDemonstrationRequest& re
           image.encoding() != v1::IMAGE_ENCODING_JPEG) {
         return InvalidArgument("frame.image.encoding", "must be PNG or JPEG");
       }
+      if (MaybeError e = CheckEncodedImagePixels(image.data(), frame_limits_, "frame.image.data")) {
+        return e;
+      }
       return Emit(session_->AddImage(request.frame().timestamp_s(), image.data()), send);
     }
     case Request::kGloveSample:

@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "core/common/result.h"
+#include "core/io/decode_limits.h"
 #include "core/pipelines/demonstration/demonstration_limits.h"
 #include "core/pipelines/demonstration/demonstration_pipeline.h"
 #include "graspd/v1/demonstration_service.pb.h"
@@ -24,7 +25,14 @@ class DemonstrationStream {
  public:
   using Sink = std::function<void(v1::AnalyzeDemonstrationResponse)>;
 
-  explicit DemonstrationStream(const DemonstrationLimits& limits) : limits_(limits) {}
+  // `max_frame_pixels` (limits.max_decoded_pixels; 0 = none) bounds the size a
+  // frame's PNG/JPEG header declares, checked before it is decoded.
+  explicit DemonstrationStream(const DemonstrationLimits& limits,
+                               std::uint64_t max_frame_pixels = 0)
+      : limits_(limits) {
+    frame_limits_.max_pixels = max_frame_pixels;
+    frame_limits_.max_pixels_name = "limits.max_decoded_pixels";
+  }
 
   // A `finish` message is accepted here and answered by End().
   MaybeError Handle(const v1::AnalyzeDemonstrationRequest& request, const Sink& send);
@@ -37,6 +45,7 @@ class DemonstrationStream {
   MaybeError Emit(Result<std::vector<ProcessedFrame>> frames, const Sink& send) const;
 
   const DemonstrationLimits limits_;
+  DecodeLimits frame_limits_;
   std::optional<DemonstrationSession> session_;
 };
 

@@ -232,5 +232,16 @@ TEST_F(DemonstrationLimitsTest, MeshFrameAndSessionLimitsAreResourceExhausted) {
   EXPECT_TRUE(ok.status.ok()) << ok.status.error_message();
 }
 
+TEST_F(DemonstrationLimitsTest, FrameDeclaringMorePixelsThanTheLimitIsRefusedBeforeDecoding) {
+  // 33 bytes: a PNG signature and an IHDR declaring 8192 x 8192 (2^26) pixels, no data.
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  png.append(std::string("\0\0\0\x0d", 4)).append("IHDR");
+  png.append(std::string("\0\0\x20\0\0\0\x20\0", 8));
+  png.append(std::string("\x08\0\0\0\0", 5)).append(std::string(4, '\0'));
+  ExpectStatus(RunDemonstration(channel_, {SetupRequest(SmallMeshSetup(v1::POSE_SOURCE_MARKERS)),
+                                           FrameRequest(0.0, png)}),
+               grpc::StatusCode::RESOURCE_EXHAUSTED, "limits.max_decoded_pixels");
+}
+
 }  // namespace
 }  // namespace graspd::server::testing
