@@ -30,7 +30,7 @@ cmake --build "$BUILD" -j"$JOBS" --target "${TARGETS[@]}"
 echo "[tsan] built in $((SECONDS - start)) s"
 
 # halt_on_error: the first report ends the test process with exit code 66.
-export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=$ROOT/tools/sanitizers/tsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=$ROOT/tools/sanitizers/tsan.supp:print_suppressions=0"
 export CI="${CI:-true}"
 export GRASP_DATA_DIR="${GRASP_DATA_DIR:-$ROOT/../shared/data}"
 start=$SECONDS
