@@ -37,7 +37,12 @@ struct ClientOptions {
   // spreads calls over them round-robin (a headless Kubernetes Service).
   std::string address = "127.0.0.1:50051";
   ClientTlsOptions tls;
-  std::string token;  // sent as "authorization: Bearer <token>" on every call; "" = none
+  // Sent as "authorization: Bearer <token>" on every call; "" = none. Without
+  // TLS to an address that is not loopback or a unix socket the channel fails
+  // every call instead (TokenTransportProblem, channel_credentials.h), and a
+  // channel with a token never shares its connection (graspd binds a
+  // connection to its first token).
+  std::string token;
   int max_message_bytes = 64 << 20;  // send and receive limit (matches the server)
   std::chrono::milliseconds default_deadline{30'000};
   // A fresh channel per client instead of gRPC's shared subchannel pool (for
