@@ -31,14 +31,15 @@ grpc::Status RobotClient::ListRobots(graspd::v1::ListRobotsResponse* response,
 }
 
 grpc::Status RobotClient::EmergencyStop(const std::string& robot, const std::string& reason,
-                                        const CallOptions& call) {
+                                        const CallOptions& call,
+                                        graspd::v1::EmergencyStopResponse* response) {
   grpc::ClientContext context;
   PrepareContext(context, call, options_);
   graspd::v1::EmergencyStopRequest request;
   request.set_robot(robot);
   request.set_reason(reason);
-  graspd::v1::EmergencyStopResponse response;
-  return stub_->EmergencyStop(&context, request, &response);
+  graspd::v1::EmergencyStopResponse ignored;
+  return stub_->EmergencyStop(&context, request, response != nullptr ? response : &ignored);
 }
 
 }  // namespace graspd::client

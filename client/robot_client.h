@@ -27,8 +27,12 @@ class RobotClient {
   grpc::Status Pick(const graspd::v1::PickRequest& request, const PickProgressHandler& on_progress,
                     const CallOptions& call = {});
   grpc::Status ListRobots(graspd::v1::ListRobotsResponse* response, const CallOptions& call = {});
+  // OK once graspd answered; `response->delivered()` is true only when the
+  // bridge acknowledged the stop (else `reason()` says why: treat the robot as
+  // still moving). `response` may be null.
   grpc::Status EmergencyStop(const std::string& robot, const std::string& reason,
-                             const CallOptions& call = {});
+                             const CallOptions& call = {},
+                             graspd::v1::EmergencyStopResponse* response = nullptr);
 
  private:
   ClientOptions options_;

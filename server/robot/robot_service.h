@@ -2,7 +2,11 @@
 // graspd.v1.RobotService on gRPC's callback API: bridges Attach, clients Pick,
 // ListRobots and EmergencyStop (robot_registry.h holds the attached robots).
 // A background thread sends heartbeats to every bridge each
-// heartbeat_period_ms and detaches bridges silent for heartbeat_timeout_ms.
+// heartbeat_period_ms, detaches bridges silent for heartbeat_timeout_ms, ends
+// Attach streams that did not announce within announce_timeout_ms and answers
+// emergency stops not acknowledged within emergency_stop_ack_timeout_ms
+// (delivered = false). EmergencyStop answers delivered = true only on the
+// bridge's acknowledgement.
 // Thread-safe. Shutdown (idempotent; also run by the destructor) ends every
 // Attach stream so the server can drain.
 

@@ -18,9 +18,17 @@ int RunEstop(const GraspctlArgs& args, std::ostream& out, std::ostream& err) {
   client::ClientOptions options = ClientOptionsFor(args);
   options.default_deadline = std::chrono::milliseconds(5'000);
   client::RobotClient robots(options);
-  const grpc::Status status = robots.EmergencyStop(args.estop.robot, args.estop.reason);
+  graspd::v1::EmergencyStopResponse response;
+  const grpc::Status status =
+      robots.EmergencyStop(args.estop.robot, args.estop.reason, {}, &response);
   if (!status.ok()) return ReportRpcError(status, err);
-  out << "emergency stop delivered to " << args.estop.robot << "\n";
+  if (!response.delivered()) {
+    // The bridge did not acknowledge: the arms may still be moving.
+    err << "error: emergency stop NOT delivered to " << args.estop.robot << ": "
+        << response.reason() << " (use the cell's hardware emergency stop)\n";
+    return kExitRpcError;
+  }
+  out << "emergency stop delivered to " << args.estop.robot << " (the bridge acknowledged)\n";
   return kExitOk;
 }
 
