@@ -15,11 +15,12 @@ std::int64_t NowMs() {
   return std::chrono::duration_cast<milliseconds>(Clock::now().time_since_epoch()).count();
 }
 
-v1::ArmStatus StatusOf(const ArmState& state) {
+// auto_enable: the bridge powers the arm on for a job, so a powered-off arm is still ready.
+v1::ArmStatus StatusOf(const ArmState& state, bool auto_enable) {
   switch (state.safety) {
     case ArmSafety::kNormal:
     case ArmSafety::kReduced:
-      return v1::ARM_STATUS_READY;
+      return state.enabled || auto_enable ? v1::ARM_STATUS_READY : v1::ARM_STATUS_NOT_ENABLED;
     case ArmSafety::kProtectiveStop:
       return v1::ARM_STATUS_PROTECTIVE_STOP;
     case ArmSafety::kEmergencyStop:
@@ -151,7 +152,7 @@ std::vector<v1::ArmState> BridgeSession::ArmStates() {
     ToProtoPose(ToolPoseInWorld(bridge_arm->safety, state->actual_q), *s.mutable_tool_pose());
     s.set_robot_mode(state->robot_mode);
     s.set_safety_mode(state->safety_mode);
-    v1::ArmStatus status = StatusOf(*state);
+    v1::ArmStatus status = StatusOf(*state, bridge_arm->config.auto_enable);
     if (status == v1::ARM_STATUS_READY && job_running_.load()) status = v1::ARM_STATUS_BUSY;
     if (estop) status = v1::ARM_STATUS_EMERGENCY_STOP;
     s.set_status(status);

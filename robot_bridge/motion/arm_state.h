@@ -32,6 +32,9 @@ struct ArmState {
   std::string safety_mode;
   double speed_scaling = 1.0;    // 0..1
   bool program_running = false;  // the controller runs the program that executes our motions
+  // Powered with the brakes released (UR: robot mode RUNNING). An arm that is not
+  // cannot move until it is enabled: by the cell's auto_enable, or by a person.
+  bool enabled = true;
 };
 
 }  // namespace graspd

@@ -29,6 +29,7 @@ ArmState ToArmState(const UrState& state) {
   arm.safety_mode = SafetyModeName(state.safety_mode);
   arm.speed_scaling = state.speed_scaling;
   arm.program_running = state.program_running;
+  arm.enabled = state.robot_mode == RobotMode::kRunning;
   return arm;
 }
 

@@ -151,5 +151,37 @@ TEST(BridgeSessionTest, AnEmergencyStopIsAcknowledgedAndLatched) {
   EXPECT_EQ(cell.bridge().status().jobs_started, 0);
 }
 
+// The simulated controllers start powered off. graspd must not list such an arm
+// as READY when the cell leaves enabling it to a person (auto_enable: false); a
+// cell that enables the chosen arm itself (the fixture's default) is ready.
+std::vector<v1::ArmStatus> ListedStatuses(SimulatedCell& cell) {
+  auto stub = v1::RobotService::NewStub(cell.server().channel());
+  grpc::ClientContext context;
+  v1::ListRobotsResponse list;
+  std::vector<v1::ArmStatus> statuses;
+  if (!stub->ListRobots(&context, {}, &list).ok() || list.robots_size() != 1) return statuses;
+  for (const v1::ArmState& arm : list.robots(0).arms()) statuses.push_back(arm.status());
+  return statuses;
+}
+
+TEST(BridgeSessionTest, APoweredOffArmIsListedNotEnabledUnlessTheCellEnablesIt) {
+  SimulatedCell manual(FacingArms(), [](CellConfig& cell) {
+    for (ArmCellConfig& arm : cell.arms) arm.auto_enable = false;
+  });
+  ASSERT_TRUE(manual.WaitAttached());
+  std::vector<v1::ArmStatus> statuses;
+  const std::vector<v1::ArmStatus> not_enabled(2, v1::ARM_STATUS_NOT_ENABLED);
+  // The first arm states reach graspd a state period after the announce.
+  (void)WaitFor([&] { return (statuses = ListedStatuses(manual)) == not_enabled; }, 10s);
+  EXPECT_EQ(statuses, not_enabled);
+  manual.StopBridge();
+
+  SimulatedCell automatic;
+  ASSERT_TRUE(automatic.WaitAttached());
+  const std::vector<v1::ArmStatus> ready(2, v1::ARM_STATUS_READY);
+  (void)WaitFor([&] { return (statuses = ListedStatuses(automatic)) == ready; }, 10s);
+  EXPECT_EQ(statuses, ready);
+}
+
 }  // namespace
 }  // namespace graspd::bridge::testing

@@ -44,6 +44,18 @@ TEST(UrArmStateTest, ToArmStateCopiesTheSampleAndNamesTheModes) {
   EXPECT_EQ(arm.safety_mode, "PROTECTIVE_STOP");
   EXPECT_EQ(arm.speed_scaling, 0.5);
   EXPECT_TRUE(arm.program_running);
+  EXPECT_TRUE(arm.enabled);
+}
+
+TEST(UrArmStateTest, OnlyARunningArmIsEnabled) {
+  UrState ur;
+  for (RobotMode mode :
+       {RobotMode::kPowerOff, RobotMode::kIdle, RobotMode::kBooting, RobotMode::kBackdrive}) {
+    ur.robot_mode = mode;
+    EXPECT_FALSE(ToArmState(ur).enabled) << RobotModeName(mode);
+  }
+  ur.robot_mode = RobotMode::kRunning;
+  EXPECT_TRUE(ToArmState(ur).enabled);
 }
 
 TEST(UrArmStateTest, EveryModeKeepsTheDashboardName) {
