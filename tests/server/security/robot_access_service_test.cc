@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "graspd/v1/robot_service.grpc.pb.h"
+#include "tests/server/robot/fake_bridge_stream.h"  // Cell
 #include "tests/server/security/security_test_support.h"
 #include "tests/server/test_server.h"
 
@@ -29,21 +30,6 @@ std::string RobotTokenFile(const TestCertificates& certs) {
   yaml.append("  - {name: any-operator, token: \"").append(kAnyOperatorToken);
   yaml.append("\", roles: [operator]}\n");
   return certs.WriteFile("robot_tokens.yaml", yaml);
-}
-
-v1::CellAnnouncement Cell(const std::string& name) {
-  v1::CellAnnouncement cell;
-  cell.set_robot_name(name);
-  cell.set_frame_id("cell");
-  v1::ArmInfo& arm = *cell.add_arms();
-  arm.set_name("left");
-  arm.set_model("ur5");
-  arm.mutable_base_pose()->mutable_orientation()->set_w(1.0);
-  arm.mutable_gripper()->set_type("onrobot_rg6");
-  arm.mutable_gripper()->set_max_width_m(0.16);
-  arm.mutable_gripper()->set_max_force_n(120);
-  arm.mutable_gripper()->set_min_force_n(25);
-  return cell;
 }
 
 // A bridge's Attach stream: announces `robot` with `token`; attached() says
