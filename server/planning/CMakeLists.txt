@@ -11,4 +11,4 @@ graspd_library(graspd_server_planning
               graspd_server_conversion graspd_server_config graspd_server_models
               graspd_server_scene_store graspd_proto gRPC::grpc++
   PRIVATE_DEPS graspd_core_pipeline_tabletop graspd_proto_convert graspd_server_metrics
-               graspd_server_security)
+               graspd_server_security graspd_server_limits)

@@ -3,4 +3,4 @@ find_package(yaml-cpp REQUIRED)
 graspd_library(graspd_bridge_cell
   SOURCES cell_config.cc
   PUBLIC_DEPS graspd_core_common graspd_bridge_motion Eigen3::Eigen
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS graspd_core_arms yaml-cpp)
