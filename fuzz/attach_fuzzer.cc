@@ -19,7 +19,10 @@ namespace {
 
 class CountingLink : public graspd::server::RobotLink {
  public:
-  void Send(graspd::v1::AttachResponse) override { ++sent; }
+  bool Send(graspd::v1::AttachResponse) override {
+    ++sent;
+    return true;
+  }
   void Close(graspd::ErrorCode, const std::string&) override { closed = true; }
   int sent = 0;
   bool closed = false;
